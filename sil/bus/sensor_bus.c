@@ -448,6 +448,16 @@ int sensor_bus_deliver(struct sensor_bus *bus)
 	return bus->delivered;
 }
 
+int sensor_bus_set_faults(struct sensor_bus *bus, size_t robot,
+			  const struct sim_sensor_fault *faults, size_t count)
+{
+	if (bus == NULL || robot >= bus->robot_count ||
+	    (count > 0 && faults == NULL))
+		return -1;
+	sim_hal_set_faults(&bus->ports[robot].hal, faults, count);
+	return 0;
+}
+
 hal_t *sensor_bus_hal(struct sensor_bus *bus, size_t robot)
 {
 	if (bus == NULL || robot >= bus->robot_count)

@@ -37,6 +37,21 @@ struct sensor_sample {
 	const uint8_t *rgb;   /* width_px * 3 bytes; borrowed for the call */
 };
 
+/* A sensor fault one robot's HAL applies to what it receives, while
+ * from_s <= hal_time_s() < until_s (docs/scenarios.md, faults). */
+enum sim_sensor_fault_kind {
+	SIM_FAULT_IR_STUCK = 0,  /* IR channel reads ir_value */
+	SIM_FAULT_SONAR_SILENT,  /* sonar channel (-1: all) reads no echo */
+	SIM_FAULT_CAMERA_DARK    /* new images hold no blobs */
+};
+
+struct sim_sensor_fault {
+	enum sim_sensor_fault_kind kind;
+	int channel;       /* enum hal_ir_index / hal_sonar_index, or -1 */
+	uint16_t ir_value; /* 0..HAL_IR_MAX */
+	double from_s, until_s;
+};
+
 struct sensor_bus;
 
 /*
@@ -78,6 +93,16 @@ int sensor_bus_deliver(struct sensor_bus *bus);
 
 /* Robot i's HAL, owned by the bus, for fw_init()/fw_step(). */
 hal_t *sensor_bus_hal(struct sensor_bus *bus, size_t robot);
+
+/*
+ * Give robot's HAL the sensor faults it applies from its next delivery on
+ * (replacing any given before). faults (count entries) is borrowed and
+ * must outlive the bus; count 0 clears. The faults act after the bus: the
+ * LCM message (and log) holds what the sensors measured, the firmware
+ * reads it corrupted. Returns 0, or -1 for a bad robot or argument.
+ */
+int sensor_bus_set_faults(struct sensor_bus *bus, size_t robot,
+			  const struct sim_sensor_fault *faults, size_t count);
 
 /* ---- Additions (docs/lcm.md) ------------------------------------------- */
 

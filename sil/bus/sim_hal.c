@@ -19,14 +19,62 @@ void sim_hal_init(struct hal *hal, size_t robot, const struct sim_clock *clock,
 	hal->blob_params = blob_params_default();
 }
 
+void sim_hal_set_faults(struct hal *hal, const struct sim_sensor_fault *faults,
+			size_t count)
+{
+	hal->faults = count > 0 ? faults : NULL;
+	hal->fault_count = count > 0 ? count : 0;
+}
+
+static bool fault_active(const struct sim_sensor_fault *f, double t)
+{
+	return f->from_s <= t && t < f->until_s;
+}
+
+/* 1 when a camera_dark fault is active now. */
+static bool camera_dark(const struct hal *hal)
+{
+	size_t i;
+
+	for (i = 0; i < hal->fault_count; i++)
+		if (hal->faults[i].kind == SIM_FAULT_CAMERA_DARK &&
+		    fault_active(&hal->faults[i], hal->clock->time_s))
+			return true;
+	return false;
+}
+
+/* Stuck IR channels and silent sonars, over the values just received. */
+static void corrupt_ranges(struct hal *hal)
+{
+	size_t i;
+	int k;
+
+	for (i = 0; i < hal->fault_count; i++) {
+		const struct sim_sensor_fault *f = &hal->faults[i];
+
+		if (!fault_active(f, hal->clock->time_s))
+			continue;
+		if (f->kind == SIM_FAULT_IR_STUCK && f->channel >= 0 &&
+		    f->channel < HAL_IR_COUNT)
+			hal->ir[f->channel] = f->ir_value;
+		if (f->kind != SIM_FAULT_SONAR_SILENT)
+			continue;
+		for (k = 0; k < HAL_SONAR_COUNT; k++)
+			if (f->channel < 0 || f->channel == k)
+				hal->sonar_cm[k] = HAL_SONAR_NO_ECHO;
+	}
+}
+
 int sim_hal_receive(struct hal *hal, const struct sensor_sample *s)
 {
 	struct hal_camera_frame frame;
 
-	/* Segment first so a failure leaves every part of the HAL as it was. */
+	/* Segment first so a failure leaves every part of the HAL as it was.
+	 * A dark camera still delivers images, with nothing in them. */
 	if (s->has_image) {
 		memset(&frame, 0, sizeof(frame));
-		if (blob_segment_line(&hal->blob_params, s->rgb, s->width_px,
+		if (!camera_dark(hal) &&
+		    blob_segment_line(&hal->blob_params, s->rgb, s->width_px,
 				      &frame) != 0)
 			return -1;
 		frame.sequence = s->image_sequence;
@@ -36,6 +84,7 @@ int sim_hal_receive(struct hal *hal, const struct sensor_sample *s)
 	}
 	memcpy(hal->ir, s->ir, sizeof(hal->ir));
 	memcpy(hal->sonar_cm, s->sonar_cm, sizeof(hal->sonar_cm));
+	corrupt_ranges(hal);
 	hal->ir_fresh = true;
 	hal->sonar_fresh = true;
 	return 0;

@@ -5,7 +5,8 @@
  * A HAL holds the latest sensor values delivered to it, remembers which of
  * them the firmware has already read (so a second read without a new
  * delivery reports HAL_ERR_STALE), keeps the newest camera frame as blobs,
- * and forwards what the firmware commands to struct sim_actuators.
+ * and forwards what the firmware commands to struct sim_actuators. Sensor
+ * faults given to it corrupt what it receives, while they are active.
  */
 #ifndef SIL_SIM_HAL_H
 #define SIL_SIM_HAL_H
@@ -34,6 +35,8 @@ struct hal {
 	bool ir_fresh;    /* delivered since the firmware last read it */
 	bool sonar_fresh;
 	struct hal_camera_frame frame; /* newest image; width 0 before any */
+	const struct sim_sensor_fault *faults; /* borrowed; NULL: none */
+	size_t fault_count;
 };
 
 /* Make hal robot's HAL with nothing delivered yet. clock and act are
@@ -49,5 +52,10 @@ void sim_hal_init(struct hal *hal, size_t robot, const struct sim_clock *clock,
  * or -1 if segmentation failed (then the previous frame is kept).
  */
 int sim_hal_receive(struct hal *hal, const struct sensor_sample *s);
+
+/* The sensor faults sim_hal_receive() applies from now on, at the clock's
+ * time (see sensor_bus_set_faults()); faults is borrowed. */
+void sim_hal_set_faults(struct hal *hal, const struct sim_sensor_fault *faults,
+			size_t count);
 
 #endif /* SIL_SIM_HAL_H */

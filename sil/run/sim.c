@@ -14,6 +14,7 @@
 #include "fw.h"
 #include "report/report.h"
 #include "run/progress.h"
+#include "run/sim_faults.h"
 #include "sim.h"
 #include "world/world.h"
 
@@ -23,6 +24,7 @@ struct sim {
 	struct world *world;
 	struct camera_rig *rig;
 	struct sensor_bus *bus;
+	struct sim_faults *faults;
 	struct sim_actuators act;
 	size_t robots;
 	struct fw *fw;             /* one firmware instance per robot */
@@ -77,6 +79,7 @@ void sim_destroy(struct sim *s)
 		return;
 	report_traj_destroy(s->traj);
 	sensor_bus_destroy(s->bus);
+	sim_faults_destroy(s->faults);
 	camera_rig_destroy(s->rig);
 	world_destroy(s->world);
 	free(s->guide_at);
@@ -129,6 +132,9 @@ struct sim *sim_create(const struct scenario *sc,
 	s->bus = sensor_bus_create(s->opt.lcm_url, s->robots, s->opt.lcm_log,
 				   &s->act, SIM_FIRMWARE_TICK_S, err, len);
 	if (s->bus == NULL)
+		goto fail;
+	s->faults = sim_faults_create(sc, s->world, s->bus, err, len);
+	if (s->faults == NULL)
 		goto fail;
 
 	sensor_bus_set_time(s->bus, 0.0);
@@ -240,6 +246,13 @@ static int track_guides(struct sim *s, double t)
 	return 0;
 }
 
+/* A dead robot's firmware no longer runs: it reports "dead". */
+static const char *robot_state(const struct sim *s, size_t i)
+{
+	return world_robot_dead(s->world, i) ? "dead" :
+					       fw_state_name(&s->fw[i]);
+}
+
 static int sample_trajectories(struct sim *s, double t)
 {
 	struct world_pose o = world_object_pose(s->world);
@@ -249,7 +262,7 @@ static int sample_trajectories(struct sim *s, double t)
 		struct world_pose p = world_robot_pose(s->world, i);
 
 		if (report_traj_add_robot(s->traj, i, t, p.x, p.y, p.yaw,
-					  fw_state_name(&s->fw[i]),
+					  robot_state(s, i),
 					  fw_is_guide(&s->fw[i])) != 0)
 			return -1;
 	}
@@ -274,7 +287,7 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		struct world_pose p = world_robot_pose(s->world, i);
 
 		fin[i].id = (unsigned)i;
-		fin[i].state = fw_state_name(&s->fw[i]);
+		fin[i].state = robot_state(s, i);
 		fin[i].x = p.x;
 		fin[i].y = p.y;
 		fin[i].yaw = p.yaw;
@@ -357,6 +370,7 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 			out->outcome = SIM_INTERRUPTED;
 			break;
 		}
+		sim_faults_update(s->faults, t);
 		if (k % fw_every == 0) {
 			sensor_bus_set_time(s->bus, t);
 			if (publish_sensors(s, k % image_every == 0) != 0) {
@@ -367,7 +381,9 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 			}
 			mark = wall_clock_s();
 			for (i = 0; i < s->robots; i++)
-				fw_step(&s->fw[i], sensor_bus_hal(s->bus, i));
+				if (!world_robot_dead(s->world, i))
+					fw_step(&s->fw[i],
+						sensor_bus_hal(s->bus, i));
 			charge(s, SIM_PHASE_FIRMWARE, &mark);
 			if (track_guides(s, t) != 0) {
 				snprintf(err, len, "out of memory for guides");

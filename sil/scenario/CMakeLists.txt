@@ -6,10 +6,12 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 add_library(sil_scenario STATIC
   scenario.c
   scenario_error.c
+  scenario_faults.c
   scenario_geometry.c
   scenario_limits.c
   scenario_place.c
   scenario_read.c
+  scenario_read_faults.c
   scenario_read_obstacles.c
   scenario_read_robots.c
   scenario_validate.c

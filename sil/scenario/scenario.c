@@ -59,6 +59,7 @@ void scenario_free(struct scenario *sc)
 	free(sc->walls);
 	free(sc->blocks);
 	free(sc->robots.poses);
+	free(sc->faults.list);
 	free(sc);
 }
 

@@ -46,6 +46,40 @@ struct scenario_camera {
 	struct scenario_src src; /* the sensors.camera section */
 };
 
+/* What a fault does to one robot (docs/scenarios.md, section faults). */
+enum scenario_fault_kind {
+	SCENARIO_FAULT_DEATH = 0,    /* for good from from_s: wheels stop, the
+					firmware stops, the shell keeps its
+					colour, the body stays an obstacle */
+	SCENARIO_FAULT_IR_STUCK,     /* IR channel reads value */
+	SCENARIO_FAULT_SONAR_SILENT, /* sonar channel (or all) reads no echo */
+	SCENARIO_FAULT_CAMERA_DARK,  /* camera images hold no blobs */
+	SCENARIO_FAULT_WHEEL_SLIP,   /* wheel channel's speed times value */
+	SCENARIO_FAULT_KIND_COUNT
+};
+
+/* channel of a sonar fault that silences all five sonars */
+#define SCENARIO_FAULT_ALL_CHANNELS (-1)
+/* the wheels of a slip fault's channel */
+#define SCENARIO_FAULT_WHEEL_LEFT 0
+#define SCENARIO_FAULT_WHEEL_RIGHT 1
+
+/* One fault of one robot, active while from_s <= t < until_s (until_s is
+ * HUGE_VAL for "to the end"; a death never ends). */
+struct scenario_fault {
+	enum scenario_fault_kind kind;
+	size_t robot;           /* 0 = the first robot */
+	double from_s, until_s; /* simulated seconds */
+	int channel;            /* IR 0..8 (enum hal_ir_index), sonar 0..4
+				   or SCENARIO_FAULT_ALL_CHANNELS, wheel
+				   SCENARIO_FAULT_WHEEL_*; else 0 */
+	double value;           /* IR counts (stuck), slip factor; else 0 */
+	struct scenario_src src; /* the list item */
+};
+
+/* The most faults a file may list. */
+#define SCENARIO_MAX_FAULTS 4096
+
 struct scenario {
 	char path[512];         /* the file it came from ("" if made in code) */
 	char name[64];          /* default: the file's name without .yaml */
@@ -105,6 +139,18 @@ struct scenario {
 		uint32_t seed;         /* default 1 */
 		struct scenario_src src; /* the sim section */
 	} sim;
+
+	struct {
+		size_t count;                /* explicit faults */
+		struct scenario_fault *list; /* owned, count entries */
+		/* "random_deaths robots die at times uniform in [random_
+		 * from_s, random_until_s]", drawn from the run's seed by
+		 * scenario_fault_schedule(); 0 = none. */
+		size_t random_deaths;
+		double random_from_s, random_until_s;
+		struct scenario_src random_src; /* its list item */
+		struct scenario_src src;        /* the faults key */
+	} faults;
 };
 
 /* Where a loading or validation error was found and what is wrong. */
@@ -177,6 +223,23 @@ int scenario_set_robot_count(struct scenario *sc, size_t n,
  */
 int scenario_place_robots(struct scenario *sc, uint32_t seed,
 			  struct scenario_error *err);
+
+/*
+ * Every fault of the run with the given seed (normally sc->sim.seed after
+ * --seed): the explicit ones in file order, then the random deaths, each a
+ * SCENARIO_FAULT_DEATH of a distinct robot (distinct from each other, not
+ * from the explicit faults) at a time uniform in [random_from_s,
+ * random_until_s]. Robots and times come from splitmix64 seeded by the seed
+ * alone: same seed and robot count, same schedule, bit for bit. On success
+ * *out is a malloc()ed array the caller frees (NULL when *count is 0) and
+ * 0 is returned; -1 when out of memory or the scenario asks for more
+ * random deaths than it has robots (then *out is NULL).
+ */
+int scenario_fault_schedule(const struct scenario *sc, uint32_t seed,
+			    struct scenario_fault **out, size_t *count);
+
+/* The name of a fault kind as written in the file ("death", ...). */
+const char *scenario_fault_kind_name(enum scenario_fault_kind kind);
 
 void scenario_free(struct scenario *sc);
 

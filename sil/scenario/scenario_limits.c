@@ -27,6 +27,14 @@ const struct scenario_range scenario_range_cam_range = { 0, 1000, 1, 0, " m" };
 const struct scenario_range scenario_range_step = { 0, 0.1, 1, 0, " s" };
 const struct scenario_range scenario_range_time_limit = { 0, 1e7, 1, 0, " s" };
 const struct scenario_range scenario_range_seed = { 0, 4294967295.0, 0, 0, "" };
+const struct scenario_range scenario_range_fault_robot = {
+	0, SCENARIO_MAX_ROBOTS - 1, 0, 0, ""
+};
+const struct scenario_range scenario_range_fault_time = { 0, 1e7, 0, 0, " s" };
+const struct scenario_range scenario_range_ir_channel = { 0, 8, 0, 0, "" };
+const struct scenario_range scenario_range_sonar_channel = { 0, 4, 0, 0, "" };
+const struct scenario_range scenario_range_ir_counts = { 0, 4095, 0, 0, "" };
+const struct scenario_range scenario_range_slip = { 0, 10, 0, 0, "" };
 
 int scenario_range_contains(const struct scenario_range *r, double v)
 {

@@ -36,6 +36,12 @@ extern const struct scenario_range scenario_range_cam_range;  /* (0, 1000] m */
 extern const struct scenario_range scenario_range_step;       /* (0, 0.1] s */
 extern const struct scenario_range scenario_range_time_limit; /* (0, 1e7] s */
 extern const struct scenario_range scenario_range_seed;       /* [0, 2^32-1] */
+extern const struct scenario_range scenario_range_fault_robot;/* [0, MAX-1] */
+extern const struct scenario_range scenario_range_fault_time; /* [0, 1e7] s */
+extern const struct scenario_range scenario_range_ir_channel; /* [0, 8] */
+extern const struct scenario_range scenario_range_sonar_channel; /* [0, 4] */
+extern const struct scenario_range scenario_range_ir_counts;  /* [0, 4095] */
+extern const struct scenario_range scenario_range_slip;       /* [0, 10] */
 
 /* 1 when v is finite and inside r. */
 int scenario_range_contains(const struct scenario_range *r, double v);

@@ -14,6 +14,7 @@
 #include "prng.h"
 #include "scenario/scenario.h"
 #include "scenario_error.h"
+#include "scenario_faults.h"
 #include "scenario_geometry.h"
 #include "scenario_limits.h"
 
@@ -32,6 +33,10 @@ int scenario_set_robot_count(struct scenario *sc, size_t n,
 		return scenario_error_set(err, sc->path, nowhere,
 					  "the robot count must be 1 to %d, "
 					  "not %zu", SCENARIO_MAX_ROBOTS, n);
+	/* A fault of a robot the run will not have is an error, not a
+	 * fault quietly dropped. */
+	if (scenario_faults_check(sc, n, err))
+		return -1;
 	if (sc->robots.explicit_poses) {
 		if (n > sc->robots.count)
 			return scenario_error_set(err, sc->path, nowhere,

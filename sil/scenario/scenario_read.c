@@ -1,6 +1,6 @@
 /*
  * scenario_read.c - the top level of a scenario file and its fixed
- * sections: name, arena, home, object, sensors, sim. Sections are read in
+ * sections: name, arena, home, object, sensors, sim (then faults). Sections are read in
  * this order whatever their order in the file, because walls and blocks
  * take their default height and thickness from the arena.
  */
@@ -220,6 +220,7 @@ enum root_key {
 	ROOT_ROBOTS,
 	ROOT_SENSORS,
 	ROOT_SIM,
+	ROOT_FAULTS,
 	ROOT_KEY_COUNT
 };
 
@@ -227,7 +228,7 @@ int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 {
 	static const char *const keys[ROOT_KEY_COUNT] = {
 		"name", "arena", "walls", "blocks", "home", "object",
-		"robots", "sensors", "sim"
+		"robots", "sensors", "sim", "faults"
 	};
 	static const enum root_key required[] = { ROOT_ARENA, ROOT_HOME,
 						  ROOT_OBJECT, ROOT_ROBOTS };
@@ -280,6 +281,10 @@ int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 		return -1;
 	if (e[ROOT_SIM].value &&
 	    read_sim(ctx, e[ROOT_SIM].value, yaml_src(e[ROOT_SIM].key), sc))
+		return -1;
+	if (e[ROOT_FAULTS].value &&
+	    scenario_read_faults(ctx, e[ROOT_FAULTS].value,
+				 yaml_src(e[ROOT_FAULTS].key), sc))
 		return -1;
 	return 0;
 }

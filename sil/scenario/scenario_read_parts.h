@@ -17,5 +17,9 @@ int scenario_read_blocks(struct yaml_ctx *ctx, yaml_node_t *node,
 			 struct scenario *sc);
 int scenario_read_robots(struct yaml_ctx *ctx, yaml_node_t *node,
 			 struct scenario_src where, struct scenario *sc);
+/* where: the faults key. Robot indices are checked against the robot
+ * count by scenario_validate(), not here. */
+int scenario_read_faults(struct yaml_ctx *ctx, yaml_node_t *node,
+			 struct scenario_src where, struct scenario *sc);
 
 #endif /* SIL_SCENARIO_READ_PARTS_H */

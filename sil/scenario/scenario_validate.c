@@ -9,6 +9,7 @@
 
 #include "scenario/scenario.h"
 #include "scenario_error.h"
+#include "scenario_faults.h"
 #include "scenario_geometry.h"
 #include "scenario_limits.h"
 
@@ -351,7 +352,8 @@ int scenario_validate(const struct scenario *sc, struct scenario_error *err)
 		return scenario_error_set(c.err, "", nowhere, "no scenario");
 	if (check_arena(&c) || check_walls(&c) || check_blocks(&c) ||
 	    check_home(&c) || check_object(&c) || check_robots(&c) ||
-	    check_sensors(&c) || check_sim(&c))
+	    check_sensors(&c) || check_sim(&c) ||
+	    scenario_faults_check(sc, sc->robots.count, c.err))
 		return -1;
 	return 0;
 }

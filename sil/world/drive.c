@@ -64,26 +64,68 @@ static double clamp_pwm(int16_t pwm)
 	return pwm;
 }
 
-void world_set_wheels(struct world *w, size_t robot, int16_t left_pwm,
-		      int16_t right_pwm)
+/* Drive r at its last command, each wheel's speed times its factor. */
+static void apply_wheels(struct world_robot *r)
 {
 	const double per_pwm = WORLD_KHEPERA_TOP_SPEED_MPS / HAL_WHEEL_PWM_MAX;
 	double left, right;
-	struct world_robot *r;
 
-	if (!w || robot >= w->robot_count)
-		return;
-	r = &w->robots[robot];
-	left = clamp_pwm(left_pwm) * per_pwm;
-	right = clamp_pwm(right_pwm) * per_pwm;
+	/* A factor of exactly 1 leaves the product exact: without faults
+	 * the speeds are bit for bit those of a world without factors. */
+	left = clamp_pwm(r->pwm[0]) * per_pwm * r->wheel_factor[0];
+	right = clamp_pwm(r->pwm[1]) * per_pwm * r->wheel_factor[1];
 	dJointSetLMotorParam(r->drive, dParamVel, 0.5 * (left + right));
 	dJointSetAMotorParam(r->turn, dParamVel,
 			     (right - left) / WORLD_KHEPERA_AXLE_M);
 }
 
+void world_set_wheels(struct world *w, size_t robot, int16_t left_pwm,
+		      int16_t right_pwm)
+{
+	struct world_robot *r;
+
+	if (!w || robot >= w->robot_count || w->robots[robot].dead)
+		return;
+	r = &w->robots[robot];
+	r->pwm[0] = left_pwm;
+	r->pwm[1] = right_pwm;
+	apply_wheels(r);
+}
+
+void world_set_wheel_factors(struct world *w, size_t robot, double left,
+			     double right)
+{
+	struct world_robot *r;
+
+	if (!w || robot >= w->robot_count || w->robots[robot].dead)
+		return;
+	r = &w->robots[robot];
+	r->wheel_factor[0] = left;
+	r->wheel_factor[1] = right;
+	apply_wheels(r);
+}
+
+void world_kill_robot(struct world *w, size_t robot)
+{
+	struct world_robot *r;
+
+	if (!w || robot >= w->robot_count)
+		return;
+	r = &w->robots[robot];
+	r->pwm[0] = 0;
+	r->pwm[1] = 0;
+	apply_wheels(r);
+	r->dead = 1;
+}
+
+int world_robot_dead(const struct world *w, size_t robot)
+{
+	return w && robot < w->robot_count && w->robots[robot].dead;
+}
+
 void world_set_shell(struct world *w, size_t robot, enum hal_shell colour)
 {
-	if (!w || robot >= w->robot_count)
+	if (!w || robot >= w->robot_count || w->robots[robot].dead)
 		return;
 	w->robots[robot].shell = colour;
 	w->scene_fresh = 0;

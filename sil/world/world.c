@@ -235,6 +235,8 @@ static int add_robot(struct world *w, struct world_robot *r,
 				    KHEPERA_HEIGHT_M, &r->geom);
 	set_bits(r->geom, WORLD_CAT_ROBOT, WORLD_CAT_SOLID);
 	r->shell = HAL_SHELL_GREEN;
+	r->wheel_factor[0] = 1.0;
+	r->wheel_factor[1] = 1.0;
 	/* the drive's body-frame axes are given while the body is unrotated */
 	if (world_drive_init(w, r))
 		return -1;

@@ -63,7 +63,23 @@ double world_time(const struct world *w);
 void world_set_wheels(struct world *w, size_t robot, int16_t left_pwm,
 		      int16_t right_pwm);
 void world_set_shell(struct world *w, size_t robot, enum hal_shell colour);
-/* (Both ignore an out-of-range robot index.) */
+/* (Both ignore an out-of-range robot index and a dead robot.) */
+
+/*
+ * Faults (docs/scenarios.md, faults). world_set_wheel_factors() makes each
+ * wheel run at factor times its commanded speed (1 = sound, 0 = a wheel
+ * that only slips), from now on, re-applying the last command; factors
+ * must be finite and >= 0. world_kill_robot() stops both wheels for good
+ * (the motors hold the body like a robot switched off on its wheels:
+ * pushing it takes more than its traction) and freezes its shell colour;
+ * later wheel, factor and shell commands are ignored. The body stays an
+ * obstacle that sensors and cameras see. Out-of-range robots are ignored.
+ */
+void world_set_wheel_factors(struct world *w, size_t robot, double left,
+			     double right);
+void world_kill_robot(struct world *w, size_t robot);
+/* 1 once world_kill_robot() was called for robot, else 0. */
+int world_robot_dead(const struct world *w, size_t robot);
 
 /* IR proximity counts as the robot's dsPIC would report them, with noise
  * drawn from rng (always two draws per sensor, whatever is seen). The

@@ -34,6 +34,9 @@ struct world_robot {
 	dJointID drive; /* LMotor in the body frame: forward, no side slip */
 	dJointID turn;  /* AMotor about z: the wheels' yaw rate */
 	enum hal_shell shell;
+	int16_t pwm[2];         /* the last wheel command, left and right */
+	double wheel_factor[2]; /* slip faults; 1 = a sound wheel */
+	int dead;               /* world_kill_robot(): ignores commands */
 };
 
 struct world_object {
