@@ -11,3 +11,6 @@ khepera_c11(test_bus_log)
 # current directory.
 target_compile_definitions(test_bus_log PRIVATE
                            BUS_LOG_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+khepera_test(test_sim_hal_faults test_sim_hal_faults.c LIBS sil_bus m)
+khepera_c11(test_sim_hal_faults)
