@@ -186,7 +186,7 @@ static void test_random_deaths_errors(void **state)
 		     7, 5, "faults[1]: a second random_deaths item (the first "
 		     "is at line 6)");
 	expect_error("f_rrobot", "  - {kind: random_deaths, robot: 1, "
-		     "count: 1, between: [1, 2]}\n", 6, 29,
+		     "count: 1, between: [1, 2]}\n", 6, 27,
 		     "'robot' does not apply to a random_deaths fault");
 }
 
