@@ -214,6 +214,32 @@ static void test_exp3_unicursal(void **state)
 	scenario_free(sc);
 }
 
+/* exp3 with two random deaths: the same world, and only the faults added. */
+static void test_exp3_faults(void **state)
+{
+	struct scenario *sc = load_and_place("exp3-faults.yaml", 16, 10800.0);
+	struct scenario *plain = load_and_place("exp3.yaml", 16, 10800.0);
+	size_t i;
+
+	(void)state;
+	assert_int_equal(sc->wall_count, plain->wall_count);
+	for (i = 0; i < sc->wall_count; i++)
+		assert_memory_equal(&sc->walls[i], &plain->walls[i],
+				    offsetof(struct scenario_wall, src));
+	assert_true(sc->object.x == plain->object.x);
+	assert_true(sc->object.y == plain->object.y);
+	assert_true(sc->home.x == plain->home.x);
+	assert_true(sc->home.y == plain->home.y);
+	assert_true(sc->sensors.camera.range_m == 8.0);
+	assert_int_equal(sc->faults.count, 0);
+	assert_int_equal(sc->faults.random_deaths, 2);
+	assert_true(sc->faults.random_from_s == 120.0);
+	assert_true(sc->faults.random_until_s == 3600.0);
+	assert_int_equal(plain->faults.random_deaths, 0);
+	scenario_free(plain);
+	scenario_free(sc);
+}
+
 static void test_exp4_maze(void **state)
 {
 	struct scenario *sc = load_and_place("exp4.yaml", 16, 10800.0);
@@ -233,6 +259,7 @@ int main(void)
 		cmocka_unit_test(test_exp1_open_arena),
 		cmocka_unit_test(test_exp2_l_corridor),
 		cmocka_unit_test(test_exp3_unicursal),
+		cmocka_unit_test(test_exp3_faults),
 		cmocka_unit_test(test_exp4_maze),
 	};
 
