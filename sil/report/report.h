@@ -60,6 +60,13 @@ struct report_robot_final {
  * borrowed. A number that is not finite is written as null (JSON has no
  * NaN or infinity).
  */
+/* One fault of the run's schedule (docs/scenarios.md, faults). */
+struct report_fault {
+	const char *kind;         /* "death", "ir_stuck", ... */
+	size_t robot;
+	double from_s, until_s;   /* until_s infinite: to the end (null) */
+};
+
 struct report_result {
 	const char *scenario;     /* the scenario file's path */
 	uint32_t seed;
@@ -75,13 +82,17 @@ struct report_result {
 	double wall_time_s;       /* the only two fields that may differ */
 	double real_time_factor;  /* between runs with the same seed */
 	const struct report_robot_final *robots_final; /* robots entries */
+	size_t fault_count;       /* 0: no "faults" key at all */
+	const struct report_fault *faults; /* fault_count entries */
 };
 
 /*
  * Write dir/result.json from *r, with the fields in this order: scenario,
  * seed, robots, success, interrupted, sim_time_s, time_to_home_s,
  * guide_phase_s, guides {count, positions [[x, y], ...]}, wall_time_s,
- * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...].
+ * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...],
+ * and only when fault_count > 0: faults [{kind, robot, from_s, until_s},
+ * ...] (until_s null for "to the end").
  * Numbers carry the fewest digits that read back as the same double.
  * Strings are escaped, and bytes that are not valid UTF-8 become U+FFFD.
  * Fails on a NULL argument, out of memory or any file error.

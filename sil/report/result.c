@@ -49,6 +49,27 @@ static void write_robot(struct json_writer *w,
 	json_end_object(w);
 }
 
+static void write_faults(struct json_writer *w, const struct report_result *r)
+{
+	size_t i;
+
+	json_key(w, "faults");
+	json_begin_array(w, false);
+	for (i = 0; i < r->fault_count; i++) {
+		json_begin_object(w, true);
+		json_key(w, "kind");
+		json_string(w, r->faults[i].kind);
+		json_key(w, "robot");
+		json_uint(w, r->faults[i].robot);
+		json_key(w, "from_s");
+		json_number(w, r->faults[i].from_s);
+		json_key(w, "until_s");
+		json_number(w, r->faults[i].until_s);
+		json_end_object(w);
+	}
+	json_end_array(w);
+}
+
 /* Build the document; the caller checks json_finish(). */
 static void write_document(struct json_writer *w,
 			   const struct report_result *r)
@@ -82,6 +103,8 @@ static void write_document(struct json_writer *w,
 	for (i = 0; i < r->robots; i++)
 		write_robot(w, &r->robots_final[i]);
 	json_end_array(w);
+	if (r->fault_count > 0)
+		write_faults(w, r);
 	json_end_object(w);
 }
 
@@ -93,7 +116,8 @@ int report_write_result(const char *dir, const struct report_result *r,
 	int ret = -1;
 
 	if (!dir || !r || (r->guide_count > 0 && !r->guide_positions) ||
-	    (r->robots > 0 && !r->robots_final)) {
+	    (r->robots > 0 && !r->robots_final) ||
+	    (r->fault_count > 0 && !r->faults)) {
 		report_errf(err, len, "result.json: missing input");
 		return -1;
 	}

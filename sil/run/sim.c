@@ -273,13 +273,19 @@ static int sample_trajectories(struct sim *s, double t)
 static int write_outputs(struct sim *s, const struct sim_summary *sum,
 			 char *err, size_t len)
 {
+	const struct scenario_fault *sched;
 	struct report_robot_final *fin;
+	struct report_fault *faults;
 	struct report_result r;
-	size_t i;
+	size_t i, fault_count;
 	int rc = -1;
 
+	sched = sim_faults_list(s->faults, &fault_count);
 	fin = calloc(s->robots ? s->robots : 1, sizeof(*fin));
-	if (fin == NULL) {
+	faults = calloc(fault_count ? fault_count : 1, sizeof(*faults));
+	if (fin == NULL || faults == NULL) {
+		free(fin);
+		free(faults);
 		snprintf(err, len, "out of memory writing results");
 		return -1;
 	}
@@ -292,6 +298,12 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		fin[i].y = p.y;
 		fin[i].yaw = p.yaw;
 		fin[i].guide = fw_is_guide(&s->fw[i]);
+	}
+	for (i = 0; i < fault_count; i++) {
+		faults[i].kind = scenario_fault_kind_name(sched[i].kind);
+		faults[i].robot = sched[i].robot;
+		faults[i].from_s = sched[i].from_s;
+		faults[i].until_s = sched[i].until_s;
 	}
 	memset(&r, 0, sizeof(r));
 	r.scenario = s->sc->path;
@@ -307,6 +319,8 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.wall_time_s = sum->wall_time_s;
 	r.real_time_factor = sum->real_time_factor;
 	r.robots_final = fin;
+	r.fault_count = fault_count;
+	r.faults = faults;
 
 	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
 		goto out;
@@ -319,6 +333,7 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		goto out;
 	rc = 0;
 out:
+	free(faults);
 	free(fin);
 	return rc;
 }

@@ -101,6 +101,37 @@ static void test_known_result(void **state)
 	assert_int_equal(count_entries(dir), 1);
 }
 
+/* The faults, after robots_final, only when there are some. */
+static void test_faults_listed(void **state)
+{
+	static const struct report_fault faults[] = {
+		{ "death", 3, 612.25, INFINITY },
+		{ "camera_dark", 0, 10, 20.5 },
+	};
+	const char *dir = scratch_dir("faults");
+	struct report_result r = known_result();
+	char *text;
+
+	(void)state;
+	r.fault_count = 2;
+	r.faults = faults;
+	text = write_and_read(dir, &r);
+	assert_non_null(strstr(text,
+		"    {\"id\": 2, \"state\": null, \"x\": null, \"y\": 4, "
+		"\"yaw\": null, \"guide\": false}\n"
+		"  ],\n"
+		"  \"faults\": [\n"
+		"    {\"kind\": \"death\", \"robot\": 3, \"from_s\": 612.25, "
+		"\"until_s\": null},\n"
+		"    {\"kind\": \"camera_dark\", \"robot\": 0, \"from_s\": 10, "
+		"\"until_s\": 20.5}\n"
+		"  ]\n"
+		"}\n"));
+	free(text);
+	r.faults = NULL; /* announced but missing: refused */
+	assert_int_equal(report_write_result(dir, &r, NULL, 0), -1);
+}
+
 static void test_nulls_when_not_reached(void **state)
 {
 	const char *dir = scratch_dir("nulls");
@@ -211,6 +242,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_known_result),
+		cmocka_unit_test(test_faults_listed),
 		cmocka_unit_test(test_nulls_when_not_reached),
 		cmocka_unit_test(test_only_wall_time_varies),
 		cmocka_unit_test(test_missing_folder),

@@ -45,3 +45,10 @@ add_test(NAME sil_run_writes_lcm_log COMMAND ${CMAKE_COMMAND}
 add_test(NAME sil_run_bad_out_dir COMMAND ${CMAKE_COMMAND}
          -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--quiet|--out|${PROJECT_SOURCE_DIR}/README.md/out
          -DRC=3 -DOUT=README.md -P ${check})
+
+# Faults in a whole run: a death stops a robot, random deaths follow the
+# seed, result.json lists them, --robots cannot drop a faulty robot.
+add_test(NAME sil_run_faults COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_faults_run.py $<TARGET_FILE:sil_run>
+         ${work}/faults)
+set_tests_properties(sil_run_faults PROPERTIES LABELS no-sanitize)
