@@ -377,7 +377,9 @@ def _random_obstacle(rng, m, kind, near=None):
     point."""
     w, h = m.width, m.height
     if near:
-        ang = _uniform(rng, 0, 2 * math.pi)
+        # Mostly on the side facing the object: in its way to Home.
+        toward = math.atan2(m.obj[1] - near[1], m.obj[0] - near[0])
+        ang = toward + _uniform(rng, -0.6 * math.pi, 0.6 * math.pi)
         dist = _uniform(rng, near[2], near[3])
         cx, cy = near[0] + dist * math.cos(ang), near[1] + dist * math.sin(ang)
     else:
@@ -463,7 +465,8 @@ def open_room(rng, size="6x6", walls=2, blocks=2, robots=8):
 
 def home_obstacles(rng, size="6x6", obstacles=4, robots=8):
     """An open room with `obstacles` blocks and short walls 0.7-1.8 m
-    around Home, which the object must be pushed around to reach it."""
+    from Home, mostly on the side facing the object (within +-108 degrees
+    of the line to it): the object must be pushed around them."""
     width, height = _parse_size(size, "home-obstacles")
     if not 1 <= obstacles <= 20:
         raise GenerationError("home-obstacles: --obstacles must be 1 to 20")
