@@ -61,7 +61,8 @@ static int give_sensor_faults(struct sim_faults *f, struct sensor_bus *bus)
 		for (i = 0; i < f->count; i++)
 			if (f->list[i].robot == r &&
 			    is_sensor_fault(&f->list[i]))
-				f->sensor[used++] = to_sensor_fault(&f->list[i]);
+				f->sensor[used++] =
+					to_sensor_fault(&f->list[i]);
 		if (used > first &&
 		    sensor_bus_set_faults(bus, r, f->sensor + first,
 					  used - first) != 0)

@@ -16,8 +16,9 @@
 /* Fixed salt: the random deaths' stream differs from placement's. */
 #define FAULT_SALT UINT64_C(0x6661756c74732d31)
 
-static int check_value(const struct scenario *sc, const struct scenario_fault *f,
-		       size_t i, struct scenario_error *err)
+static int check_value(const struct scenario *sc,
+		       const struct scenario_fault *f, size_t i,
+		       struct scenario_error *err)
 {
 	const struct scenario_range *channel = NULL, *value = NULL;
 
@@ -54,9 +55,9 @@ static int check_value(const struct scenario *sc, const struct scenario_fault *f
 	}
 	if (channel && !scenario_range_contains(channel, f->channel))
 		return scenario_error_set(err, sc->path, f->src,
-					  "faults[%zu]: channel %d out of range "
-					  "%g to %g", i, f->channel, channel->lo,
-					  channel->hi);
+					  "faults[%zu]: channel %d out of "
+					  "range %g to %g", i, f->channel,
+					  channel->lo, channel->hi);
 	if (value && !scenario_range_contains(value, f->value))
 		return scenario_error_set(err, sc->path, f->src,
 					  "faults[%zu]: value %g out of range "

@@ -1,8 +1,8 @@
 /*
  * scenario_read.c - the top level of a scenario file and its fixed
- * sections: name, arena, home, object, sensors, sim (then faults). Sections are read in
- * this order whatever their order in the file, because walls and blocks
- * take their default height and thickness from the arena.
+ * sections: name, arena, home, object, sensors, sim; then faults. Sections
+ * are read in this order whatever their order in the file, because walls
+ * and blocks take their default height and thickness from the arena.
  */
 #include "scenario_read.h"
 
