@@ -70,9 +70,8 @@ int blob_classify_rgb(const struct blob_params *p, uint8_t r, uint8_t g,
 
 /* Keep the widest HAL_CAMERA_MAX_BLOBS of a colour, in left-to-right
  * order: when full, a new blob replaces the narrowest if it is wider. */
-static void keep_blob(struct hal_camera_frame *out, int colour,
-		      uint16_t first, uint16_t last, uint32_t px_sum,
-		      uint32_t px_count)
+static void keep_blob(struct hal_camera_frame *out, int colour, uint16_t first,
+		      uint16_t last, uint32_t px_sum, uint32_t px_count)
 {
 	struct hal_blob blob;
 	struct hal_blob *list = out->blobs[colour];

@@ -25,7 +25,7 @@ typedef struct hal hal_t;
 
 enum hal_status {
 	HAL_OK = 0,
-	HAL_ERR_IO = -1,    /* the transaction failed (bus error, short reply) */
+	HAL_ERR_IO = -1, /* the transaction failed (bus error, short reply) */
 	HAL_ERR_STALE = -2, /* no fresh data since the last read */
 	HAL_ERR_ARG = -3    /* a NULL handle or buffer */
 };
@@ -94,9 +94,9 @@ struct hal_blob {
 };
 
 struct hal_camera_frame {
-	uint32_t sequence;   /* increases by one per new image */
-	uint16_t width_px;   /* pixels across the line; 0 means no image */
-	float fov_rad;       /* horizontal field of view */
+	uint32_t sequence; /* increases by one per new image */
+	uint16_t width_px; /* pixels across the line; 0 means no image */
+	float fov_rad;     /* horizontal field of view */
 	uint8_t blob_count[HAL_COLOUR_COUNT];
 	struct hal_blob blobs[HAL_COLOUR_COUNT][HAL_CAMERA_MAX_BLOBS];
 };

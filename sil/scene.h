@@ -26,7 +26,7 @@ struct scene_box {
 /* An upright cylinder standing on the floor. */
 struct scene_cylinder {
 	double x, y, radius, height;
-	double yaw;                /* for robots: heading, camera looks along it */
+	double yaw; /* for robots: heading, camera looks along it */
 	enum scene_colour colour;
 };
 

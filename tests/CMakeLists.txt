@@ -43,6 +43,13 @@ add_subdirectory(hal)
 add_subdirectory(firmware)
 
 if(KHEPERA_PLATFORM STREQUAL "sil")
+  # Every C file follows .clang-format (clang-format 14, make deps installs it).
+  find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+  add_test(NAME c_files_follow_clang_format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+  set_tests_properties(c_files_follow_clang_format PROPERTIES LABELS no-sanitize)
   foreach(part scenario world camera bus report run)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sil/${part}/CMakeLists.txt)
       add_subdirectory(sil/${part})

@@ -26,10 +26,10 @@ enum fw_status {
 struct fw {
 	struct fw_params params;
 	struct fw_rng rng;
-	struct mode_ctx mode;    /* Check Home & Object / Push / Guide */
-	struct obp_ctx obp;      /* Push Mode (OBP, Chen et al. 2015) */
-	struct guide_ctx guide;  /* Guide Mode (thesis Fig. 3.3) */
-	double last_time_s;      /* time of the last good step */
+	struct mode_ctx mode;   /* Check Home & Object / Push / Guide */
+	struct obp_ctx obp;     /* Push Mode (OBP, Chen et al. 2015) */
+	struct guide_ctx guide; /* Guide Mode (thesis Fig. 3.3) */
+	double last_time_s;     /* time of the last good step */
 	uint32_t steps;
 	uint32_t sensor_faults;
 	struct fw_command command; /* what the last step asked of the robot */

@@ -18,10 +18,10 @@ enum fw_motor { FW_MOTOR_1 = 0, FW_MOTOR_2 = 1 };
 
 struct fw_params {
 	/* Motion (PWM units of hal.h, HAL_WHEEL_PWM_MAX = full speed) */
-	int16_t cruise_pwm;   /* exploring and approaching */
-	int16_t push_pwm;     /* pushing the object */
-	int16_t turn_pwm;     /* each wheel, opposite signs, scanning turns */
-	int16_t wait_turn_pwm;/* a guide's slow turn while it waits */
+	int16_t cruise_pwm;    /* exploring and approaching */
+	int16_t push_pwm;      /* pushing the object */
+	int16_t turn_pwm;      /* each wheel, opposite signs, scanning turns */
+	int16_t wait_turn_pwm; /* a guide's slow turn while it waits */
 	float steer_pwm_per_rad; /* steering toward a bearing */
 	float scan_duration_s;   /* one full turn on the spot at turn_pwm */
 
@@ -49,32 +49,32 @@ struct fw_params {
 	float object_diameter_m;   /* ... and to the object */
 
 	/* OBP (Push Mode) */
-	float push_check_s;       /* push this long, then check again */
+	float push_check_s; /* push this long, then check again */
 	float move_around_min_s, move_around_max_s;
 	float move_around_bearing_rad; /* object kept this far off-centre */
 	float move_around_backoff_s;   /* reverse this long first */
 	float move_around_max_frac;    /* turn away when the object is wider */
-	float approach_timeout_s; /* give up an approach after this */
-	float target_lost_s;      /* a target out of view this long is lost */
-	float search_timeout_s;   /* a pusher that finds nothing this long
+	float approach_timeout_s;      /* give up an approach after this */
+	float target_lost_s;    /* a target out of view this long is lost */
+	float search_timeout_s; /* a pusher that finds nothing this long
 				     turns explorer (Guide Mode); 0 = never */
 
 	/* Guide Mode */
-	float guide_spacing_home_m; /* stop this far from Home ... */
-	float guide_spacing_m;     /* ... or from the previous guide */
-	float guide_join_m;        /* object this close: join the pushers */
-	uint16_t los_margin_px;    /* a robot this close to the goal's span
+	float guide_spacing_home_m;   /* stop this far from Home ... */
+	float guide_spacing_m;        /* ... or from the previous guide */
+	float guide_join_m;           /* object this close: join the pushers */
+	uint16_t los_margin_px;       /* a robot this close to the goal's span
 				      stands in the line of sight */
 	uint8_t abandon_on_any_robot; /* 1: thesis's strict rule (any robot
 					 seen with the goal); 0: only one in
 					 the line of sight and nearer */
 	float explore_goal_timeout_s; /* then look for the object again */
-	float corridor_centre_rad; /* most a would-be guide veers toward the
+	float corridor_centre_rad;    /* most a would-be guide veers toward the
 				      middle between its side sonars */
-	float corridor_sonar_max_m; /* both sides this close: a corridor */
+	float corridor_sonar_max_m;   /* both sides this close: a corridor */
 	float guide_wall_clearance_m; /* no guide stands with a side sonar
 					 nearer than this */
-	float guide_centred_frac;  /* a guide stands only where the corridor
+	float guide_centred_frac;     /* a guide stands only where the corridor
 				      correction is below this share of
 				      corridor_centre_rad */
 };

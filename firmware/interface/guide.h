@@ -15,11 +15,11 @@ enum guide_state {
 	GUIDE_EXPLORE_FOR_OBJECT = 0,
 	GUIDE_APPROACH_OBJECT,
 	GUIDE_CHECK_HOME_OBJECT,
-	GUIDE_EXPLORE_FOR_GOAL,   /* "Explore for Home or a guide" */
+	GUIDE_EXPLORE_FOR_GOAL, /* "Explore for Home or a guide" */
 	GUIDE_APPROACH_GOAL,
 	GUIDE_LIGHT_AND_TURN,
-	GUIDE_FOLLOW_OBJECT,      /* "Follow object & wait" */
-	GUIDE_DONE,               /* handed over to Push Mode */
+	GUIDE_FOLLOW_OBJECT, /* "Follow object & wait" */
+	GUIDE_DONE,          /* handed over to Push Mode */
 	GUIDE_STATE_COUNT
 };
 
@@ -27,12 +27,12 @@ enum guide_event {
 	GUIDE_EV_OBJECT_SEEN = 0,
 	GUIDE_EV_OBJECT_LOST,
 	GUIDE_EV_OBJECT_REACHED,
-	GUIDE_EV_GOAL_SEEN,       /* Home or a guide in view */
-	GUIDE_EV_GOAL_NEAR,       /* ... and already within guide spacing */
-	GUIDE_EV_NO_GOAL,         /* a whole turn at the object saw none */
+	GUIDE_EV_GOAL_SEEN, /* Home or a guide in view */
+	GUIDE_EV_GOAL_NEAR, /* ... and already within guide spacing */
+	GUIDE_EV_NO_GOAL,   /* a whole turn at the object saw none */
 	GUIDE_EV_GOAL_LOST,
-	GUIDE_EV_ROBOT_IN_SIGHT,  /* another robot in the line of sight */
-	GUIDE_EV_PLACED,          /* close enough to the goal to stand */
+	GUIDE_EV_ROBOT_IN_SIGHT, /* another robot in the line of sight */
+	GUIDE_EV_PLACED,         /* close enough to the goal to stand */
 	GUIDE_EV_OBJECT_ARRIVED,
 	GUIDE_EV_TIMEOUT,
 	GUIDE_EVENT_COUNT
@@ -63,7 +63,6 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
  * Light & Turn until Done. */
 enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 			      const struct fw_params *p,
-			      const struct percept *pc,
-			      struct fw_command *cmd);
+			      const struct percept *pc, struct fw_command *cmd);
 
 #endif /* FW_GUIDE_H */

@@ -19,8 +19,8 @@ enum mode_event {
 	MODE_EV_SAW_OBJECT_ONLY,
 	MODE_EV_SAW_HOME_ONLY,
 	MODE_EV_SAW_NEITHER,
-	MODE_EV_GUIDE_DONE,      /* a guide joins the pushers */
-	MODE_EV_SEARCH_GAVE_UP,  /* a pusher found no object for too long */
+	MODE_EV_GUIDE_DONE,     /* a guide joins the pushers */
+	MODE_EV_SEARCH_GAVE_UP, /* a pusher found no object for too long */
 	MODE_EVENT_COUNT
 };
 
@@ -30,7 +30,7 @@ extern const struct fsm_table mode_table;
 
 struct mode_ctx {
 	struct fsm_record rec;
-	uint8_t seen_home;   /* during the current check turn */
+	uint8_t seen_home; /* during the current check turn */
 	uint8_t seen_object;
 };
 

@@ -22,10 +22,10 @@ enum obp_state {
 
 enum obp_event {
 	OBP_EV_OBJECT_SEEN = 0,
-	OBP_EV_OBJECT_LOST,    /* out of view for too long */
+	OBP_EV_OBJECT_LOST, /* out of view for too long */
 	OBP_EV_OBJECT_REACHED,
-	OBP_EV_CONTACT_LOST,   /* still in view, no longer touching */
-	OBP_EV_GOAL_OCCLUDED,  /* a whole turn at the object saw no goal */
+	OBP_EV_CONTACT_LOST,  /* still in view, no longer touching */
+	OBP_EV_GOAL_OCCLUDED, /* a whole turn at the object saw no goal */
 	OBP_EV_GOAL_VISIBLE,
 	OBP_EV_TIMEOUT,
 	OBP_EVENT_COUNT
@@ -38,10 +38,10 @@ extern const struct fsm_table obp_table;
 struct obp_ctx {
 	struct fsm_record rec;
 	struct walk_ctx walk;
-	double state_limit_s;  /* this state's drawn duration */
-	double object_seen_s;  /* last time the object was in view */
-	float object_bearing;  /* where it was then */
-	int8_t circle_dir;     /* +1 keep the object on the left, -1 right */
+	double state_limit_s; /* this state's drawn duration */
+	double object_seen_s; /* last time the object was in view */
+	float object_bearing; /* where it was then */
+	int8_t circle_dir;    /* +1 keep the object on the left, -1 right */
 };
 
 enum obp_outcome {

@@ -24,22 +24,22 @@ struct percept_target {
 
 struct percept {
 	double now_s;
-	float ir[HAL_IR_COUNT];  /* 0..1 activation above params.ir_floor */
-	uint8_t front_contact;   /* a front IR at or above params.ir_contact */
-	float sonar_front_m;     /* < 0: no echo */
-	float sonar_left_m;      /* the 90-degree sensors, < 0: no echo */
+	float ir[HAL_IR_COUNT]; /* 0..1 activation above params.ir_floor */
+	uint8_t front_contact;  /* a front IR at or above params.ir_contact */
+	float sonar_front_m;    /* < 0: no echo */
+	float sonar_left_m;     /* the 90-degree sensors, < 0: no echo */
 	float sonar_right_m;
-	float sonar_side_min_m;  /* nearest echo of the four side sonars
+	float sonar_side_min_m;       /* nearest echo of the four side sonars
 				    (90 and 46 degrees), < 0: none */
-	uint8_t image_valid;     /* the camera gave a usable frame */
+	uint8_t image_valid;          /* the camera gave a usable frame */
 	struct percept_target home;   /* the span of every red blob */
 	struct percept_target object; /* the span of every blue blob */
 	struct percept_target guide;  /* the nearest (widest) orange blob */
 	struct percept_target goal;   /* Home if in view, else that guide */
 	uint8_t goal_is_home;
-	uint8_t robot_seen;            /* any green blob */
-	uint8_t robot_in_line_of_sight;/* a green blob over the goal, nearer */
-	uint8_t object_reached;        /* touching, object centred and wide */
+	uint8_t robot_seen;             /* any green blob */
+	uint8_t robot_in_line_of_sight; /* a green blob over the goal, nearer */
+	uint8_t object_reached;         /* touching, object centred and wide */
 };
 
 /*

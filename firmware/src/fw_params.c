@@ -6,14 +6,10 @@
 
 /* Thesis Table 4.1, rows IR1..IR9, columns Motor 1, Motor 2. */
 static const float table_4_1[FW_BRAITENBERG_ROWS][2] = {
-	{ -20000.0f, 40000.0f },
-	{ -30000.0f, 50000.0f },
-	{ -70000.0f, 60000.0f },
-	{ 60000.0f, -70000.0f },
-	{ 50000.0f, -30000.0f },
-	{ 40000.0f, -20000.0f },
-	{ -5000.0f, -5000.0f },
-	{ -10000.0f, -10000.0f },
+	{ -20000.0f, 40000.0f }, { -30000.0f, 50000.0f },
+	{ -70000.0f, 60000.0f }, { 60000.0f, -70000.0f },
+	{ 50000.0f, -30000.0f }, { 40000.0f, -20000.0f },
+	{ -5000.0f, -5000.0f },  { -10000.0f, -10000.0f },
 	{ -5000.0f, -5000.0f },
 };
 
@@ -38,8 +34,8 @@ struct fw_params fw_params_default(void)
 	}
 	/* The largest weight at full activation is twice the cruise PWM. */
 	p.braitenberg_pwm_per_weight = 2.0f * 440.0f / 70000.0f;
-	p.ir_floor = 30;    /* about 12 cm on the Khepera III's curve */
-	p.ir_contact = 2000;/* about 2 cm */
+	p.ir_floor = 30;     /* about 12 cm on the Khepera III's curve */
+	p.ir_contact = 2000; /* about 2 cm */
 
 	p.walk_straight_min_s = 10.0f;
 	p.walk_straight_max_s = 30.0f;

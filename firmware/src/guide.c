@@ -8,33 +8,33 @@
 #include "guide.h"
 
 static const char *const guide_state_names[] = {
-	"guide/explore-for-object",
-	"guide/approach-object",
-	"guide/check-home-object",
-	"guide/explore-for-goal",
-	"guide/approach-goal",
-	"guide/light-and-turn",
-	"guide/follow-object",
-	"guide/done",
+	"guide/explore-for-object", "guide/approach-object",
+	"guide/check-home-object",  "guide/explore-for-goal",
+	"guide/approach-goal",      "guide/light-and-turn",
+	"guide/follow-object",      "guide/done",
 };
 
 static const char *const guide_event_names[] = {
-	"object-seen", "object-lost", "object-reached", "goal-seen",
-	"goal-near", "no-goal", "goal-lost", "robot-in-sight", "placed",
-	"object-arrived", "timeout",
+	"object-seen", "object-lost",    "object-reached", "goal-seen",
+	"goal-near",   "no-goal",        "goal-lost",      "robot-in-sight",
+	"placed",      "object-arrived", "timeout",
 };
 
 static const struct fsm_transition guide_transitions[] = {
-	{ GUIDE_EXPLORE_FOR_OBJECT, GUIDE_EV_OBJECT_SEEN, GUIDE_APPROACH_OBJECT },
-	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_EXPLORE_FOR_OBJECT },
-	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_REACHED, GUIDE_CHECK_HOME_OBJECT },
+	{ GUIDE_EXPLORE_FOR_OBJECT, GUIDE_EV_OBJECT_SEEN,
+	  GUIDE_APPROACH_OBJECT },
+	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_LOST,
+	  GUIDE_EXPLORE_FOR_OBJECT },
+	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_REACHED,
+	  GUIDE_CHECK_HOME_OBJECT },
 	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_EXPLORE_FOR_OBJECT },
 	{ GUIDE_CHECK_HOME_OBJECT, GUIDE_EV_GOAL_SEEN, GUIDE_DONE },
 	{ GUIDE_CHECK_HOME_OBJECT, GUIDE_EV_NO_GOAL, GUIDE_EXPLORE_FOR_GOAL },
 	{ GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN, GUIDE_APPROACH_GOAL },
 	{ GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE },
 	{ GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_TIMEOUT, GUIDE_EXPLORE_FOR_OBJECT },
-	{ GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT, GUIDE_EXPLORE_FOR_OBJECT },
+	{ GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+	  GUIDE_EXPLORE_FOR_OBJECT },
 	{ GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_LOST, GUIDE_EXPLORE_FOR_GOAL },
 	{ GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN },
 	{ GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT },
@@ -50,10 +50,9 @@ FSM_STATIC_CHECK(guide_transitions_counted,
 		 FSM_COUNT_OF(guide_transitions) == GUIDE_TRANSITION_COUNT);
 
 const struct fsm_table guide_table = {
-	"guide",
-	guide_transitions, GUIDE_TRANSITION_COUNT,
-	guide_state_names, GUIDE_STATE_COUNT,
-	guide_event_names, GUIDE_EVENT_COUNT,
+	"guide",           guide_transitions, GUIDE_TRANSITION_COUNT,
+	guide_state_names, GUIDE_STATE_COUNT, guide_event_names,
+	GUIDE_EVENT_COUNT,
 };
 
 #define NO_EVENT 0xff
@@ -100,9 +99,9 @@ static int goal_within_spacing(const struct fw_params *p,
 			       const struct percept *pc)
 {
 	return pc->goal.visible &&
-	       pc->goal.distance_m <= (pc->goal_is_home ?
-				       p->guide_spacing_home_m :
-				       p->guide_spacing_m);
+	       pc->goal.distance_m <=
+		       (pc->goal_is_home ? p->guide_spacing_home_m :
+					   p->guide_spacing_m);
 }
 
 /* Close enough to the goal to stand as the next guide. Bumping into
@@ -150,8 +149,8 @@ static uint8_t pick_event(const struct guide_ctx *ctx,
 			return GUIDE_EV_GOAL_NEAR;
 		if (pc->goal.visible)
 			return GUIDE_EV_GOAL_SEEN;
-		return in_state > p->explore_goal_timeout_s ?
-			       GUIDE_EV_TIMEOUT : NO_EVENT;
+		return in_state > p->explore_goal_timeout_s ? GUIDE_EV_TIMEOUT :
+							      NO_EVENT;
 	case GUIDE_APPROACH_GOAL:
 		if (pc->goal.visible && pc->robot_in_line_of_sight)
 			return GUIDE_EV_ROBOT_IN_SIGHT;
@@ -240,8 +239,7 @@ static void act(struct guide_ctx *ctx, struct fw_rng *rng,
 
 enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 			      const struct fw_params *p,
-			      const struct percept *pc,
-			      struct fw_command *cmd)
+			      const struct percept *pc, struct fw_command *cmd)
 {
 	uint8_t event;
 
@@ -252,9 +250,8 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 	if (pc->goal.visible)
 		ctx->goal_seen_s = pc->now_s;
 	event = pick_event(ctx, p, pc);
-	if (event != NO_EVENT &&
-	    fsm_dispatch(&guide_table, &ctx->rec, event, pc->now_s) !=
-		    FSM_NO_TRANSITION)
+	if (event != NO_EVENT && fsm_dispatch(&guide_table, &ctx->rec, event,
+					      pc->now_s) != FSM_NO_TRANSITION)
 		enter_state(ctx, rng, p, pc->now_s);
 
 	act(ctx, rng, p, pc, cmd);

@@ -11,12 +11,8 @@ static const char *const mode_state_names[] = {
 };
 
 static const char *const mode_event_names[] = {
-	"saw-both",
-	"saw-object-only",
-	"saw-home-only",
-	"saw-neither",
-	"guide-done",
-	"search-gave-up",
+	"saw-both",    "saw-object-only", "saw-home-only",
+	"saw-neither", "guide-done",      "search-gave-up",
 };
 
 static const struct fsm_transition mode_transitions[] = {
@@ -36,8 +32,7 @@ FSM_STATIC_CHECK(mode_transitions_counted,
 		 FSM_COUNT_OF(mode_transitions) == MODE_TRANSITION_COUNT);
 
 const struct fsm_table mode_table = {
-	"mode",
-	mode_transitions, MODE_TRANSITION_COUNT,
-	mode_state_names, MODE_STATE_COUNT,
-	mode_event_names, MODE_EVENT_COUNT,
+	"mode",           mode_transitions, MODE_TRANSITION_COUNT,
+	mode_state_names, MODE_STATE_COUNT, mode_event_names,
+	MODE_EVENT_COUNT,
 };

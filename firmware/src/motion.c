@@ -7,9 +7,9 @@
  * IR3 front-left, IR4 front-right, IR5 right 45, IR6 right 90, IR7
  * back-right, IR8 back, IR9 back-left. */
 static const uint8_t table_row_sensor[FW_BRAITENBERG_ROWS] = {
-	HAL_IR_LEFT_90, HAL_IR_LEFT_45, HAL_IR_FRONT_LEFT,
+	HAL_IR_LEFT_90,     HAL_IR_LEFT_45,  HAL_IR_FRONT_LEFT,
 	HAL_IR_FRONT_RIGHT, HAL_IR_RIGHT_45, HAL_IR_RIGHT_90,
-	HAL_IR_BACK_RIGHT, HAL_IR_BACK, HAL_IR_BACK_LEFT
+	HAL_IR_BACK_RIGHT,  HAL_IR_BACK,     HAL_IR_BACK_LEFT
 };
 
 static int16_t clamp_pwm(float v)
@@ -70,19 +70,19 @@ void motion_random_walk(struct walk_ctx *walk, struct fw_rng *rng,
 			const struct fw_params *p, const struct percept *pc,
 			struct fw_command *cmd)
 {
-	int blocked = pc->front_contact ||
-		      (pc->sonar_front_m >= 0.0f &&
-		       pc->sonar_front_m < p->walk_wall_m);
+	int blocked = pc->front_contact || (pc->sonar_front_m >= 0.0f &&
+					    pc->sonar_front_m < p->walk_wall_m);
 
 	/* NaN-safe: a phase ends only when now has really passed it. */
 	if (walk->turn_dir != 0 && pc->now_s >= walk->phase_end_s)
 		motion_walk_reset(walk, rng, p, pc->now_s);
-	if (walk->turn_dir == 0 && (blocked || pc->now_s >= walk->phase_end_s)) {
+	if (walk->turn_dir == 0 &&
+	    (blocked || pc->now_s >= walk->phase_end_s)) {
 		walk->turn_dir = blocked ? escape_direction(rng, p, pc) :
-			((fw_rng_next(rng) & 1u) ? 1 : -1);
+					   ((fw_rng_next(rng) & 1u) ? 1 : -1);
 		walk->phase_end_s = pc->now_s +
-			fw_rng_range(rng, p->walk_turn_min_s,
-				     p->walk_turn_max_s);
+				    fw_rng_range(rng, p->walk_turn_min_s,
+						 p->walk_turn_max_s);
 	}
 	if (walk->turn_dir != 0) {
 		motion_turn(walk->turn_dir, p->turn_pwm, cmd);
@@ -90,8 +90,8 @@ void motion_random_walk(struct walk_ctx *walk, struct fw_rng *rng,
 	}
 	/* Long straight runs down the middle of corridors: far more ground
 	 * covered than a drunkard's walk, with no map. */
-	motion_steer(p, pc, motion_corridor_correction(p, pc), p->cruise_pwm,
-		     1, cmd);
+	motion_steer(p, pc, motion_corridor_correction(p, pc), p->cruise_pwm, 1,
+		     cmd);
 }
 
 void motion_wall_follow(struct walk_ctx *walk, const struct fw_params *p,
@@ -101,8 +101,8 @@ void motion_wall_follow(struct walk_ctx *walk, const struct fw_params *p,
 	float d = side > 0 ? pc->sonar_left_m : pc->sonar_right_m;
 	float err;
 
-	if (pc->front_contact || (pc->sonar_front_m >= 0.0f &&
-				  pc->sonar_front_m < p->walk_wall_m)) {
+	if (pc->front_contact ||
+	    (pc->sonar_front_m >= 0.0f && pc->sonar_front_m < p->walk_wall_m)) {
 		motion_turn(-side, p->turn_pwm, cmd);
 		return;
 	}

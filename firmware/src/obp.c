@@ -7,15 +7,12 @@
 #include "obp.h"
 
 static const char *const obp_state_names[] = {
-	"push/search-object",
-	"push/approach-object",
-	"push/check-for-goal",
-	"push/push-object",
-	"push/move-around-object",
+	"push/search-object", "push/approach-object",    "push/check-for-goal",
+	"push/push-object",   "push/move-around-object",
 };
 
 static const char *const obp_event_names[] = {
-	"object-seen", "object-lost", "object-reached", "contact-lost",
+	"object-seen",   "object-lost",  "object-reached", "contact-lost",
 	"goal-occluded", "goal-visible", "timeout",
 };
 
@@ -42,10 +39,8 @@ FSM_STATIC_CHECK(obp_transitions_counted,
 		 FSM_COUNT_OF(obp_transitions) == OBP_TRANSITION_COUNT);
 
 const struct fsm_table obp_table = {
-	"obp",
-	obp_transitions, OBP_TRANSITION_COUNT,
-	obp_state_names, OBP_STATE_COUNT,
-	obp_event_names, OBP_EVENT_COUNT,
+	"obp",           obp_transitions, OBP_TRANSITION_COUNT, obp_state_names,
+	OBP_STATE_COUNT, obp_event_names, OBP_EVENT_COUNT,
 };
 
 #define NO_EVENT 0xff
@@ -78,8 +73,8 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	enter_state(ctx, rng, p, now_s);
 }
 
-static uint8_t pick_event(const struct obp_ctx *ctx,
-			  const struct fw_params *p, const struct percept *pc)
+static uint8_t pick_event(const struct obp_ctx *ctx, const struct fw_params *p,
+			  const struct percept *pc)
 {
 	double in_state = fsm_time_in_state(&ctx->rec, pc->now_s);
 	int lost = pc->now_s - ctx->object_seen_s > p->target_lost_s;
@@ -209,9 +204,8 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 		ctx->object_bearing = pc->object.bearing_rad;
 	}
 	event = pick_event(ctx, p, pc);
-	if (event != NO_EVENT &&
-	    fsm_dispatch(&obp_table, &ctx->rec, event, pc->now_s) !=
-		    FSM_NO_TRANSITION)
+	if (event != NO_EVENT && fsm_dispatch(&obp_table, &ctx->rec, event,
+					      pc->now_s) != FSM_NO_TRANSITION)
 		enter_state(ctx, rng, p, pc->now_s);
 
 	cmd->shell = HAL_SHELL_GREEN;

@@ -30,8 +30,8 @@ static int widest_blob(const struct hal_camera_frame *f, int colour)
 	int best = -1, i;
 
 	for (i = 0; i < f->blob_count[colour] && i < HAL_CAMERA_MAX_BLOBS; i++)
-		if (best < 0 ||
-		    f->blobs[colour][i].width_px > f->blobs[colour][best].width_px)
+		if (best < 0 || f->blobs[colour][i].width_px >
+					f->blobs[colour][best].width_px)
 			best = i;
 	return best;
 }
@@ -106,8 +106,9 @@ static int robot_blocks_goal(const struct fw_params *p,
 {
 	int i;
 
-	for (i = 0; i < f->blob_count[HAL_COLOUR_GREEN] &&
-		    i < HAL_CAMERA_MAX_BLOBS; i++) {
+	for (i = 0;
+	     i < f->blob_count[HAL_COLOUR_GREEN] && i < HAL_CAMERA_MAX_BLOBS;
+	     i++) {
 		const struct hal_blob *b = &f->blobs[HAL_COLOUR_GREEN][i];
 		struct percept_target r;
 

@@ -28,8 +28,8 @@ void kb_yuv_to_rgb(uint8_t y, uint8_t u, uint8_t v, uint8_t rgb[3])
 }
 
 /* The RGB of pixel x of a row. */
-static void pixel_rgb(const struct kb_frame *f, const uint8_t *row,
-		      uint32_t x, uint8_t rgb[3])
+static void pixel_rgb(const struct kb_frame *f, const uint8_t *row, uint32_t x,
+		      uint8_t rgb[3])
 {
 	const uint8_t *p;
 

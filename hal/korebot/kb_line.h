@@ -23,7 +23,7 @@ struct kb_frame {
 	enum kb_pixel_format format;
 	uint32_t width_px;
 	uint32_t height_px;
-	uint32_t stride;    /* bytes from one row to the next */
+	uint32_t stride; /* bytes from one row to the next */
 };
 
 /* One YUV (ITU-R BT.601, studio range) pixel to RGB, in rgb[0..2]. */

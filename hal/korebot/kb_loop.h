@@ -40,12 +40,12 @@ struct kb_loop_config {
 };
 
 enum kb_loop_end {
-	KB_LOOP_STOPPED = 0,  /* *stop became non-zero (SIGINT, SIGTERM) */
-	KB_LOOP_DONE,         /* max_steps reached */
-	KB_LOOP_FATAL_SENSORS,/* max_faults faulty steps in a row */
-	KB_LOOP_FATAL_WHEELS, /* max_faults failed wheel commands in a row */
-	KB_LOOP_FATAL_CLOCK,  /* the clock or the sleep failed */
-	KB_LOOP_BAD_ARGS      /* NULL or invalid argument: nothing ran */
+	KB_LOOP_STOPPED = 0,   /* *stop became non-zero (SIGINT, SIGTERM) */
+	KB_LOOP_DONE,          /* max_steps reached */
+	KB_LOOP_FATAL_SENSORS, /* max_faults faulty steps in a row */
+	KB_LOOP_FATAL_WHEELS,  /* max_faults failed wheel commands in a row */
+	KB_LOOP_FATAL_CLOCK,   /* the clock or the sleep failed */
+	KB_LOOP_BAD_ARGS       /* NULL or invalid argument: nothing ran */
 };
 
 /*

@@ -34,7 +34,7 @@ struct kb_v4l2 {
 	struct kb_v4l2_buffer buffers[KB_V4L2_BUFFERS];
 	struct kb_frame frame; /* geometry; data points into a buffer */
 	uint32_t first_row, rows;
-	uint8_t *line;         /* last good line, 3 * width bytes */
+	uint8_t *line; /* last good line, 3 * width bytes */
 };
 
 struct kb_v4l2_config kb_v4l2_config_default(void)
@@ -109,12 +109,13 @@ static int set_format(struct kb_v4l2 *cam, const struct kb_v4l2_config *cfg,
 	cam->frame.height_px = fmt.fmt.pix.height;
 	/* some old drivers leave bytesperline 0 */
 	cam->frame.stride = fmt.fmt.pix.bytesperline ?
-			    fmt.fmt.pix.bytesperline : bpp * fmt.fmt.pix.width;
+				    fmt.fmt.pix.bytesperline :
+				    bpp * fmt.fmt.pix.width;
 	if (cam->frame.width_px == 0 || cam->frame.height_px == 0 ||
 	    cam->frame.width_px > KB_V4L2_MAX_WIDTH ||
 	    (cam->frame.format == KB_PIXEL_YUYV && (cam->frame.width_px & 1))) {
-		snprintf(err, len, "%s: unusable frame size %ux%u",
-			 cfg->device, (unsigned)cam->frame.width_px,
+		snprintf(err, len, "%s: unusable frame size %ux%u", cfg->device,
+			 (unsigned)cam->frame.width_px,
 			 (unsigned)cam->frame.height_px);
 		return -1;
 	}
@@ -127,13 +128,15 @@ static int choose_band(struct kb_v4l2 *cam, const struct kb_v4l2_config *cfg,
 	uint32_t h = cam->frame.height_px;
 	uint32_t rows = cfg->band_rows;
 	int64_t centre = cfg->band_centre_row < 0 ? (int64_t)h / 2 :
-			 cfg->band_centre_row;
+						    cfg->band_centre_row;
 	int64_t first;
 
 	if (rows == 0 || rows > h || centre >= (int64_t)h) {
-		snprintf(err, len, "%s: a band of %u rows at row %ld does "
-			 "not fit a %u-row frame", cfg->device,
-			 (unsigned)rows, (long)centre, (unsigned)h);
+		snprintf(err, len,
+			 "%s: a band of %u rows at row %ld does "
+			 "not fit a %u-row frame",
+			 cfg->device, (unsigned)rows, (long)centre,
+			 (unsigned)h);
 		return -1;
 	}
 	first = centre - (int64_t)rows / 2;
@@ -174,8 +177,8 @@ static int map_buffers(struct kb_v4l2 *cam, const char *device, char *err,
 			goto fail;
 		cam->buffers[i].length = buf.length;
 		cam->buffers[i].start = mmap(NULL, buf.length,
-					     PROT_READ | PROT_WRITE,
-					     MAP_SHARED, cam->fd, buf.m.offset);
+					     PROT_READ | PROT_WRITE, MAP_SHARED,
+					     cam->fd, buf.m.offset);
 		if (cam->buffers[i].start == MAP_FAILED)
 			goto fail;
 		cam->buffer_count = i + 1;
@@ -239,7 +242,7 @@ static int grab(void *ctx, uint8_t *rgb)
 	line_len = 3 * (size_t)cam->frame.width_px;
 	cam->frame.data = cam->buffers[newest].start;
 	if (cam->buffers[newest].length <
-	    (size_t)cam->frame.stride * cam->frame.height_px ||
+		    (size_t)cam->frame.stride * cam->frame.height_px ||
 	    kb_band_to_line(&cam->frame, cam->first_row, cam->rows, cam->line,
 			    line_len) < 0)
 		rc = -1;
@@ -253,8 +256,7 @@ static int grab(void *ctx, uint8_t *rgb)
 }
 
 struct kb_v4l2 *kb_v4l2_open(const struct kb_v4l2_config *cfg,
-			     struct kb_line_camera *cam, char *err,
-			     size_t len)
+			     struct kb_line_camera *cam, char *err, size_t len)
 {
 	struct kb_v4l2 *c;
 	struct v4l2_capability cap;

@@ -17,8 +17,8 @@
 #define KB_V4L2_MAX_WIDTH 1280
 
 struct kb_v4l2_config {
-	const char *device;      /* e.g. "/dev/video0" */
-	uint32_t width_px;       /* requested size; the driver may change it */
+	const char *device; /* e.g. "/dev/video0" */
+	uint32_t width_px;  /* requested size; the driver may change it */
 	uint32_t height_px;
 	uint32_t band_rows;      /* rows averaged into the line, >= 1 */
 	int32_t band_centre_row; /* centre of the band; < 0: the middle row */
@@ -37,8 +37,7 @@ struct kb_v4l2;
  * failure. The caller owns the handle: kb_v4l2_close() it.
  */
 struct kb_v4l2 *kb_v4l2_open(const struct kb_v4l2_config *cfg,
-			     struct kb_line_camera *cam, char *err,
-			     size_t len);
+			     struct kb_line_camera *cam, char *err, size_t len);
 
 /* Stop streaming, unmap and close; NULL is a no-op. */
 void kb_v4l2_close(struct kb_v4l2 *cam);

@@ -12,8 +12,8 @@ static uint16_t le16(const uint8_t *p)
 
 static uint32_t le32(const uint8_t *p)
 {
-	return (uint32_t)p[0] | ((uint32_t)p[1] << 8) |
-	       ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+	return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) |
+	       ((uint32_t)p[3] << 24);
 }
 
 static char lower(char c)
@@ -21,8 +21,8 @@ static char lower(char c)
 	return (c >= 'A' && c <= 'Z') ? (char)(c - 'A' + 'a') : c;
 }
 
-size_t kh3_encode(uint8_t *frame, size_t cap, char letter,
-		  const uint8_t *args, size_t nargs)
+size_t kh3_encode(uint8_t *frame, size_t cap, char letter, const uint8_t *args,
+		  size_t nargs)
 {
 	size_t len = 2 + nargs;
 
@@ -164,8 +164,8 @@ enum hal_status kh3_read_ambient(const struct kb_transport *bus,
 	return read_ir(bus, 'O', out);
 }
 
-enum hal_status kh3_read_sonar(const struct kb_transport *bus,
-			       unsigned sensor, struct kh3_sonar_reading *out)
+enum hal_status kh3_read_sonar(const struct kb_transport *bus, unsigned sensor,
+			       struct kh3_sonar_reading *out)
 {
 	uint8_t reply[KH3_SONAR_REPLY_LEN];
 	uint8_t arg;

@@ -44,7 +44,7 @@
 
 /* 'C' configuration indexes (Khepera III manual, command C). */
 enum kh3_config_index {
-	KH3_CONFIG_SONAR_MASK = 0, /* bit i: ultrasonic sensor i+1 fires */
+	KH3_CONFIG_SONAR_MASK = 0,  /* bit i: ultrasonic sensor i+1 fires */
 	KH3_CONFIG_SONAR_ECHOES = 1 /* most echoes reported per sensor */
 };
 #define KH3_SONAR_MASK_ALL 0x1f
@@ -75,8 +75,8 @@ struct kh3_revision {
  * Build the frame {size, letter, args[0..nargs-1]} into frame (cap bytes).
  * Returns its length, or 0 if an argument is NULL or it does not fit.
  */
-size_t kh3_encode(uint8_t *frame, size_t cap, char letter,
-		  const uint8_t *args, size_t nargs);
+size_t kh3_encode(uint8_t *frame, size_t cap, char letter, const uint8_t *args,
+		  size_t nargs);
 
 /*
  * Send frame (frame_len bytes, frame[1] the command letter) and read the
@@ -111,8 +111,8 @@ enum hal_status kh3_read_ambient(const struct kb_transport *bus,
 
 /* 'G': the last measure of ultrasonic sensor 1..KH3_SONAR_COUNT
  * (1 = left 90 deg ... 5 = right 90 deg, hal.h's order). */
-enum hal_status kh3_read_sonar(const struct kb_transport *bus,
-			       unsigned sensor, struct kh3_sonar_reading *out);
+enum hal_status kh3_read_sonar(const struct kb_transport *bus, unsigned sensor,
+			       struct kh3_sonar_reading *out);
 
 /* 'B': the dsPIC firmware's version and revision. */
 enum hal_status kh3_read_revision(const struct kb_transport *bus,

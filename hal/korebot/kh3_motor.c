@@ -164,8 +164,8 @@ enum hal_status kmot_stop(const struct kb_transport *bus, uint8_t addr)
 	return st;
 }
 
-enum hal_status kmot_read_position(const struct kb_transport *bus,
-				   uint8_t addr, int32_t *position)
+enum hal_status kmot_read_position(const struct kb_transport *bus, uint8_t addr,
+				   int32_t *position)
 {
 	uint32_t raw;
 	enum hal_status st;

@@ -108,8 +108,8 @@ enum hal_status kmot_set_speed(const struct kb_transport *bus, uint8_t addr,
 enum hal_status kmot_stop(const struct kb_transport *bus, uint8_t addr);
 
 /* The 32-bit encoder position of addr (pulses). */
-enum hal_status kmot_read_position(const struct kb_transport *bus,
-				   uint8_t addr, int32_t *position);
+enum hal_status kmot_read_position(const struct kb_transport *bus, uint8_t addr,
+				   int32_t *position);
 
 /*
  * Speed units per mm/s for the dsPIC firmware version the 'B' command

@@ -46,6 +46,8 @@ struct options {
 
 static void usage(FILE *f, const char *prog)
 {
+	/* The help text is laid out as it prints: */
+	/* clang-format off */
 	fprintf(f,
 "usage: %s [options]\n"
 "Run the Guide-Based OBP firmware on this Khepera III (KoreBot II).\n"
@@ -73,6 +75,7 @@ static void usage(FILE *f, const char *prog)
 "\n"
 "SIGINT or SIGTERM stops both motors and ends the program (exit 0); a\n"
 "fatal HAL error stops them too and exits 1.\n", prog);
+	/* clang-format on */
 }
 
 static int parse_ulong(const char *s, unsigned long max, unsigned long *out)
@@ -302,7 +305,8 @@ static int probe(hal_t *hal)
 	printf("encoders: left %ld right %ld\n", (long)left, (long)right);
 	if (camera_first_frame(hal, &frame) == HAL_OK) {
 		printf("camera: %u px, blobs red %u blue %u green %u orange "
-		       "%u\n", (unsigned)frame.width_px,
+		       "%u\n",
+		       (unsigned)frame.width_px,
 		       (unsigned)frame.blob_count[HAL_COLOUR_RED],
 		       (unsigned)frame.blob_count[HAL_COLOUR_BLUE],
 		       (unsigned)frame.blob_count[HAL_COLOUR_GREEN],
@@ -329,8 +333,8 @@ static int run_step(void *ctx)
 
 	state = fw_state_name(&r->fw);
 	if (!r->quiet && state && state != r->last_state) {
-		fprintf(stderr, "khepera_fw: %.3f s %s\n",
-			hal_time_s(r->hal), state);
+		fprintf(stderr, "khepera_fw: %.3f s %s\n", hal_time_s(r->hal),
+			state);
 		r->last_state = state;
 	}
 	return rc;
@@ -403,7 +407,8 @@ int main(int argc, char **argv)
 	end = kb_loop_run(run.hal, &loop, &ops, &stop_requested);
 
 	korebot_hal_get_stats(run.hal, &stats);
-	fprintf(stderr, "khepera_fw: %s after %lu steps (%lu sensor faults, "
+	fprintf(stderr,
+		"khepera_fw: %s after %lu steps (%lu sensor faults, "
 		"%lu I/O errors, %lu stale reads); motors stopped\n",
 		kb_loop_end_name(end), (unsigned long)run.fw.steps,
 		(unsigned long)run.fw.sensor_faults,

@@ -239,11 +239,11 @@ enum hal_status hal_shell_set(hal_t *hal, enum hal_shell colour)
 	if (st == HAL_OK)
 		st = kh3_set_led(&hal->bus, KB_LED_ORDINARY, (uint8_t)!orange);
 	/* light the new colour only after the old one is off */
-	if (st == HAL_OK &&
-	    (shell_light(hal->cfg.shell_green_path, 0) ||
-	     shell_light(hal->cfg.shell_orange_path, 0) ||
-	     shell_light(orange ? hal->cfg.shell_orange_path :
-			 hal->cfg.shell_green_path, 1)))
+	if (st == HAL_OK && (shell_light(hal->cfg.shell_green_path, 0) ||
+			     shell_light(hal->cfg.shell_orange_path, 0) ||
+			     shell_light(orange ? hal->cfg.shell_orange_path :
+						  hal->cfg.shell_green_path,
+					 1)))
 		st = HAL_ERR_IO;
 	if (st != HAL_OK) {
 		hal->stats.io_errors++;
@@ -324,15 +324,17 @@ hal_t *korebot_hal_create(const struct korebot_hal_config *cfg,
 	hal->stats.dspic_revision = rev.revision;
 	hal->units_per_mm_s = kh3_speed_units_per_mm_s(rev.version);
 
-	if (kh3_configure(&hal->bus, KH3_CONFIG_SONAR_MASK,
-			  cfg->sonar_mask) != HAL_OK) {
+	if (kh3_configure(&hal->bus, KH3_CONFIG_SONAR_MASK, cfg->sonar_mask) !=
+	    HAL_OK) {
 		snprintf(err, len, "dsPIC refuses the sonar mask ('C')");
 		goto fail;
 	}
 	if (kmot_init_speed(&hal->bus, KH3_MOTOR_LEFT_ADDR, 1) != HAL_OK ||
 	    kmot_init_speed(&hal->bus, KH3_MOTOR_RIGHT_ADDR, 0) != HAL_OK) {
-		snprintf(err, len, "motor controllers at 0x%02x/0x%02x do not "
-			 "answer", KH3_MOTOR_LEFT_ADDR, KH3_MOTOR_RIGHT_ADDR);
+		snprintf(err, len,
+			 "motor controllers at 0x%02x/0x%02x do not "
+			 "answer",
+			 KH3_MOTOR_LEFT_ADDR, KH3_MOTOR_RIGHT_ADDR);
 		goto fail;
 	}
 	hal->created_s = now_s(hal);
@@ -374,8 +376,7 @@ hal_t *korebot_hal_open(const struct korebot_hal_config *cfg,
 		if (!v4l2)
 			goto fail;
 	}
-	hal = korebot_hal_create(cfg, &bus, v4l2 ? &cam : NULL, NULL, err,
-				 len);
+	hal = korebot_hal_create(cfg, &bus, v4l2 ? &cam : NULL, NULL, err, len);
 	if (!hal)
 		goto fail;
 	hal->own_i2c = i2c;

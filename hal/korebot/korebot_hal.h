@@ -22,12 +22,12 @@
 #include "kb_v4l2.h"
 
 struct korebot_hal_config {
-	double tick_s;          /* what hal_tick_period_s() returns */
-	double ir_stale_s;      /* IR time stamp frozen this long: stale */
-	double camera_stale_s;  /* no new camera image this long: stale */
-	uint8_t sonar_mask;     /* bit i: sonar i+1 (hal.h order) is fired;
+	double tick_s;         /* what hal_tick_period_s() returns */
+	double ir_stale_s;     /* IR time stamp frozen this long: stale */
+	double camera_stale_s; /* no new camera image this long: stale */
+	uint8_t sonar_mask;    /* bit i: sonar i+1 (hal.h order) is fired;
 				   the others read HAL_SONAR_NO_ECHO */
-	double max_speed_mm_s;  /* wheel speed at HAL_WHEEL_PWM_MAX */
+	double max_speed_mm_s; /* wheel speed at HAL_WHEEL_PWM_MAX */
 	const char *shell_green_path;  /* sysfs files switching the fitted */
 	const char *shell_orange_path; /* shell lights, or NULL (kb_sysfs.h) */
 };
@@ -85,10 +85,10 @@ enum hal_status korebot_hal_stop(hal_t *hal);
 void korebot_hal_destroy(hal_t *hal);
 
 struct korebot_hal_stats {
-	uint32_t io_errors;        /* failed transactions or replies */
-	uint32_t stale_reads;      /* reads refused as stale */
-	uint32_t wheel_failures;   /* hal_wheels_set() failures in a row */
-	uint16_t dspic_version;    /* from 'B' at start-up */
+	uint32_t io_errors;      /* failed transactions or replies */
+	uint32_t stale_reads;    /* reads refused as stale */
+	uint32_t wheel_failures; /* hal_wheels_set() failures in a row */
+	uint16_t dspic_version;  /* from 'B' at start-up */
 	uint16_t dspic_revision;
 };
 

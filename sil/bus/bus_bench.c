@@ -133,7 +133,8 @@ int main(int argc, char **argv)
 		}
 	}
 	printf("sensor bus over memq://, %d px line camera, "
-	       "publish + deliver per message\n", WIDTH_PX);
+	       "publish + deliver per message\n",
+	       WIDTH_PX);
 	for (i = 0; i < sizeof(robot_counts) / sizeof(robot_counts[0]); i++) {
 		if (bench(robot_counts[i], messages, 1) != 0 ||
 		    bench(robot_counts[i], messages, 0) != 0)

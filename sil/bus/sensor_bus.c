@@ -37,19 +37,19 @@ struct bus_port {
 
 struct sensor_bus {
 	lcm_t *lcm;
-	lcm_eventlog_t *log;  /* NULL without --lcm-log */
+	lcm_eventlog_t *log; /* NULL without --lcm-log */
 	struct sim_clock clock;
 	struct sim_actuators act;
 	size_t robot_count;
 	struct bus_port *ports;
 
-	uint8_t *wire;        /* encoding buffer, reused for every message */
+	uint8_t *wire; /* encoding buffer, reused for every message */
 	size_t wire_cap;
 
-	bool memq;            /* in-process: every publish is queued at once */
-	bool priming;         /* messages now only resolve channels: drop */
-	size_t queued;        /* memq:// messages published, not delivered */
-	int delivered;        /* by the sensor_bus_deliver() under way */
+	bool memq;     /* in-process: every publish is queued at once */
+	bool priming;  /* messages now only resolve channels: drop */
+	size_t queued; /* memq:// messages published, not delivered */
+	int delivered; /* by the sensor_bus_deliver() under way */
 	bool deliver_failed;
 	char error[ERROR_MAX];
 };
@@ -204,10 +204,9 @@ static int prime_channels(struct sensor_bus *bus, char *err, size_t len)
 	return 0;
 }
 
-struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
-				     const char *log_path,
-				     const struct sim_actuators *act,
-				     double tick_s, char *err, size_t len)
+struct sensor_bus *sensor_bus_create(
+	const char *url, size_t robot_count, const char *log_path,
+	const struct sim_actuators *act, double tick_s, char *err, size_t len)
 {
 	struct sensor_bus *bus;
 	char scratch[ERROR_MAX];
@@ -225,7 +224,8 @@ struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
 		return NULL;
 	}
 	if (!(tick_s > 0.0) || !isfinite(tick_s)) {
-		snprintf(err, len, "sensor bus: tick %g s is not a positive time",
+		snprintf(err, len,
+			 "sensor bus: tick %g s is not a positive time",
 			 tick_s);
 		return NULL;
 	}

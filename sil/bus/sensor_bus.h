@@ -30,11 +30,11 @@ struct sim_actuators {
 struct sensor_sample {
 	uint16_t ir[HAL_IR_COUNT];
 	int16_t sonar_cm[HAL_SONAR_COUNT];
-	int has_image;        /* a new camera image comes with this frame */
+	int has_image; /* a new camera image comes with this frame */
 	uint32_t image_sequence;
 	uint16_t width_px;
 	float fov_rad;
-	const uint8_t *rgb;   /* width_px * 3 bytes; borrowed for the call */
+	const uint8_t *rgb; /* width_px * 3 bytes; borrowed for the call */
 };
 
 struct sensor_bus;
@@ -53,10 +53,9 @@ struct sensor_bus;
  * every channel against every subscription once, here). A bus and its HALs
  * are used by one thread at a time.
  */
-struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
-				     const char *log_path,
-				     const struct sim_actuators *act,
-				     double tick_s, char *err, size_t len);
+struct sensor_bus *sensor_bus_create(
+	const char *url, size_t robot_count, const char *log_path,
+	const struct sim_actuators *act, double tick_s, char *err, size_t len);
 void sensor_bus_destroy(struct sensor_bus *bus);
 
 /* The simulated time every HAL reports from now on. */

@@ -43,8 +43,9 @@ static int check_sonar(const int16_t sonar_cm[HAL_SONAR_COUNT], char *err,
 
 	for (i = 0; i < HAL_SONAR_COUNT; i++) {
 		if (sonar_cm[i] < HAL_SONAR_NO_ECHO) {
-			snprintf(err, len, "sonar %d reads %d cm, below %d (no echo)",
-				 i, sonar_cm[i], HAL_SONAR_NO_ECHO);
+			snprintf(err, len,
+				 "sonar %d reads %d cm, below %d (no echo)", i,
+				 sonar_cm[i], HAL_SONAR_NO_ECHO);
 			return -1;
 		}
 	}
@@ -68,13 +69,14 @@ int sensor_msg_from_sample(const struct sensor_sample *s, size_t robot,
 	if (check_sonar(s->sonar_cm, err, len) != 0)
 		return -1;
 	if (s->has_image && s->width_px > 0 && s->rgb == NULL) {
-		snprintf(err, len, "robot %zu: an image of %u px without pixels",
-			 robot, (unsigned)s->width_px);
+		snprintf(err, len,
+			 "robot %zu: an image of %u px without pixels", robot,
+			 (unsigned)s->width_px);
 		return -1;
 	}
 	if (s->has_image && !isfinite(s->fov_rad)) {
-		snprintf(err, len, "robot %zu: image field of view is not finite",
-			 robot);
+		snprintf(err, len,
+			 "robot %zu: image field of view is not finite", robot);
 		return -1;
 	}
 
@@ -102,7 +104,8 @@ int sensor_msg_to_sample(const khepera_sensors_t *msg, size_t robot,
 
 	memset(s, 0, sizeof(*s));
 	if (msg->robot < 0 || (size_t)msg->robot != robot) {
-		snprintf(err, len, "a message for robot %d on robot %zu's channel",
+		snprintf(err, len,
+			 "a message for robot %d on robot %zu's channel",
 			 (int)msg->robot, robot);
 		return -1;
 	}
@@ -122,8 +125,8 @@ int sensor_msg_to_sample(const khepera_sensors_t *msg, size_t robot,
 		return -1;
 	}
 	if (msg->has_image && !isfinite(msg->fov_rad)) {
-		snprintf(err, len, "robot %zu: image field of view is not finite",
-			 robot);
+		snprintf(err, len,
+			 "robot %zu: image field of view is not finite", robot);
 		return -1;
 	}
 

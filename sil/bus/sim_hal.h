@@ -31,7 +31,7 @@ struct hal {
 
 	uint16_t ir[HAL_IR_COUNT];
 	int16_t sonar_cm[HAL_SONAR_COUNT];
-	bool ir_fresh;    /* delivered since the firmware last read it */
+	bool ir_fresh; /* delivered since the firmware last read it */
 	bool sonar_fresh;
 	struct hal_camera_frame frame; /* newest image; width 0 before any */
 };

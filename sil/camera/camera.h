@@ -17,13 +17,13 @@
 #include "scene.h"
 
 struct camera_params {
-	uint16_t width_px;   /* pixels across the line */
-	double fov_rad;      /* horizontal field of view */
-	double range_m;      /* far clipping distance */
-	double height_m;     /* camera above the floor, default 0.085 */
-	double pitch_rad;    /* downward tilt of the band's centre */
-	double band_rad;     /* vertical field of view of the band */
-	uint16_t band_rows;  /* rows rendered per camera, reduced to one */
+	uint16_t width_px;  /* pixels across the line */
+	double fov_rad;     /* horizontal field of view */
+	double range_m;     /* far clipping distance */
+	double height_m;    /* camera above the floor, default 0.085 */
+	double pitch_rad;   /* downward tilt of the band's centre */
+	double band_rad;    /* vertical field of view of the band */
+	uint16_t band_rows; /* rows rendered per camera, reduced to one */
 };
 
 /* Defaults for a Khepera III camera on top of the shell, given the line's
@@ -36,8 +36,7 @@ struct camera_rig;
 /* Make a rig for robot_count cameras. NULL with a message in err (len bytes)
  * when OSMesa cannot make a context or the sizes are impossible. */
 struct camera_rig *camera_rig_create(const struct camera_params *p,
-				     size_t robot_count, char *err,
-				     size_t len);
+				     size_t robot_count, char *err, size_t len);
 void camera_rig_destroy(struct camera_rig *rig);
 
 /*

@@ -23,8 +23,8 @@ static int saturated(const uint8_t *p)
 	return hi >= SATURATED_MIN_V && (hi - lo) * 255 >= SATURATED_MIN_S * hi;
 }
 
-void camera_band_reduce(const uint8_t *band, size_t stride_px,
-			uint16_t width, uint16_t rows, uint8_t *line)
+void camera_band_reduce(const uint8_t *band, size_t stride_px, uint16_t width,
+			uint16_t rows, uint8_t *line)
 {
 	const uint8_t *row = band + (size_t)(rows / 2) * stride_px * 4;
 	uint16_t x, r;

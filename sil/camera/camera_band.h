@@ -16,7 +16,7 @@
  * band: rows rows of width RGBA pixels, bottom row first, stride_px pixels
  * apart; line: width RGB pixels, written whole.
  */
-void camera_band_reduce(const uint8_t *band, size_t stride_px,
-			uint16_t width, uint16_t rows, uint8_t *line);
+void camera_band_reduce(const uint8_t *band, size_t stride_px, uint16_t width,
+			uint16_t rows, uint8_t *line);
 
 #endif /* SIL_CAMERA_BAND_H */

@@ -24,9 +24,9 @@
 #include "scenario/scenario.h"
 #include "world/world.h"
 
-#define DENSITY 0.375      /* robots per m^2 (thesis, exp3) */
+#define DENSITY 0.375 /* robots per m^2 (thesis, exp3) */
 #define CAMERAS_PER_SIZE 24000
-#define THESIS_FRAMES 600  /* 60 simulated seconds at 10 Hz */
+#define THESIS_FRAMES 600 /* 60 simulated seconds at 10 Hz */
 #define PI 3.14159265358979323846
 
 struct bench_rng {
@@ -99,10 +99,10 @@ static int run(size_t n, struct bench_result *out)
 	s.arena_height = side;
 	s.boxes = boxes;
 	s.box_count = 8;
-	s.home = (struct scene_cylinder){ 0.6, 0.6, 0.25, 0.1, 0.0,
-					  SCENE_RED };
-	s.object = (struct scene_cylinder){ side - 0.8, side - 0.8, 0.225,
-					    0.2, 0.0, SCENE_BLUE };
+	s.home = (struct scene_cylinder){ 0.6, 0.6, 0.25, 0.1, 0.0, SCENE_RED };
+	s.object = (struct scene_cylinder){
+		side - 0.8, side - 0.8, 0.225, 0.2, 0.0, SCENE_BLUE
+	};
 	for (i = 0; i < n; i++) {
 		robots[i].x = 0.2 + rng_uniform(&rng) * (side - 0.4);
 		robots[i].y = 0.2 + rng_uniform(&rng) * (side - 0.4);
@@ -203,8 +203,8 @@ static int run_thesis(const char *name, struct bench_result *out)
 	out->triangles = tri / THESIS_FRAMES;
 	out->candidates = cand / THESIS_FRAMES;
 	printf("%-8s %5zu robots %12.2f %10.1f %11.1f   %5.1f%% of a core "
-	       "at 100x\n", name, n, out->us_per_camera, out->triangles,
-	       out->candidates,
+	       "at 100x\n",
+	       name, n, out->us_per_camera, out->triangles, out->candidates,
 	       out->us_per_camera * (double)n * 10.0 * 100.0 / 1e4);
 	rc = 0;
 out:
@@ -222,13 +222,15 @@ int main(void)
 	size_t k;
 
 	printf("camera_bench: thesis scenarios, %d frames at 10 Hz, robots "
-	       "driving\n", THESIS_FRAMES);
+	       "driving\n",
+	       THESIS_FRAMES);
 	printf("%-8s %12s %12s %10s %11s\n", "scenario", "", "us/camera",
 	       "tris/cam", "items/cam");
 	if (run_thesis("exp2", &r[0]) != 0 || run_thesis("exp3", &r[0]) != 0)
 		return 1;
 	printf("\ncamera_bench: 64 px, 60 deg, 6 m range, 8-row band, "
-	       "%.3f robots/m^2, every camera every frame\n", DENSITY);
+	       "%.3f robots/m^2, every camera every frame\n",
+	       DENSITY);
 	printf("%8s %9s %12s %10s %11s %10s\n", "robots", "arena_m",
 	       "us/camera", "tris/cam", "items/cam", "vs_16");
 	for (k = 0; k < 4; k++) {

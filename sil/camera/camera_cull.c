@@ -29,8 +29,8 @@ void camera_wedge_init(struct camera_wedge *w, const struct camera_view *v)
 	w->wide = v->half_h >= CAMERA_PI / 2.0 * 0.999;
 }
 
-int camera_wedge_hits_circle(const struct camera_wedge *w, double x,
-			     double y, double rad)
+int camera_wedge_hits_circle(const struct camera_wedge *w, double x, double y,
+			     double rad)
 {
 	double dx = x - w->x, dy = y - w->y, reach = w->radius + rad;
 
@@ -139,8 +139,8 @@ static size_t file_box(const struct camera_grid *g,
 }
 
 int camera_grid_build(struct camera_grid *g, double width, double height,
-		      const struct camera_box_corners *boxes,
-		      size_t box_count, size_t robot_cap, double range_m)
+		      const struct camera_box_corners *boxes, size_t box_count,
+		      size_t robot_cap, double range_m)
 {
 	double x0 = 0.0, y0 = 0.0, x1 = width, y1 = height, cell;
 	uint32_t *fill = NULL;
@@ -210,8 +210,7 @@ fail:
 }
 
 void camera_grid_place_robots(struct camera_grid *g,
-			      const struct scene_cylinder *robots,
-			      size_t count)
+			      const struct scene_cylinder *robots, size_t count)
 {
 	size_t cells = (size_t)g->nx * g->ny, c, i;
 	uint32_t *start = g->robot_start;
@@ -219,7 +218,8 @@ void camera_grid_place_robots(struct camera_grid *g,
 	memset(start, 0, (cells + 1) * sizeof(*start));
 	for (i = 0; i < count; i++) {
 		c = (size_t)cell_of(robots[i].y, g->y0, g->cell, g->ny) *
-		    g->nx + cell_of(robots[i].x, g->x0, g->cell, g->nx);
+			    g->nx +
+		    cell_of(robots[i].x, g->x0, g->cell, g->nx);
 		g->robot_cell[i] = (uint32_t)c;
 		start[c + 1]++;
 	}
@@ -239,8 +239,9 @@ static void wedge_cells(const struct camera_grid *g,
 			const struct camera_wedge *w, uint32_t *i0,
 			uint32_t *i1, uint32_t *j0, uint32_t *j1)
 {
-	static const double axis[4][2] = { { 1, 0 }, { 0, 1 }, { -1, 0 },
-					   { 0, -1 } };
+	static const double axis[4][2] = {
+		{ 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 }
+	};
 	double x0 = w->x, x1 = w->x, y0 = w->y, y1 = w->y, r = w->radius;
 	int k;
 
@@ -296,17 +297,22 @@ void camera_grid_query(struct camera_grid *g, const struct camera_wedge *w,
 			int border = i == 0 || j == 0 || i == g->nx - 1 ||
 				     j == g->ny - 1;
 
-			if (!border && !camera_wedge_hits_circle(w,
-					g->x0 + (i + 0.5) * g->cell,
-					g->y0 + (j + 0.5) * g->cell, half_diag))
+			if (!border &&
+			    !camera_wedge_hits_circle(w,
+						      g->x0 + (i + 0.5) *
+								      g->cell,
+						      g->y0 + (j + 0.5) *
+								      g->cell,
+						      half_diag))
 				continue;
 			for (k = g->robot_start[c]; k < g->robot_start[c + 1];
 			     k++) {
 				uint32_t r = g->robot_items[k];
 				const struct scene_cylinder *q = &robots[r];
 
-				if (r != self && camera_wedge_hits_circle(w,
-						q->x, q->y, q->radius))
+				if (r != self &&
+				    camera_wedge_hits_circle(w, q->x, q->y,
+							     q->radius))
 					robots_out[nr++] = r;
 			}
 			for (k = g->box_start[c]; k < g->box_start[c + 1];

@@ -18,31 +18,31 @@
 /* The floor region a camera can see: apex, range and bearing limits. */
 struct camera_wedge {
 	double x, y, radius;
-	double left_nx, left_ny;   /* inward normals of the two edges */
+	double left_nx, left_ny; /* inward normals of the two edges */
 	double right_nx, right_ny;
 	double fx, fy, cos_half;
-	int wide;                  /* half-angle >= 90 deg: range only */
+	int wide; /* half-angle >= 90 deg: range only */
 };
 
 void camera_wedge_init(struct camera_wedge *w, const struct camera_view *v);
 
 /* Non-zero unless the disc (x, y, rad) surely misses the wedge. */
-int camera_wedge_hits_circle(const struct camera_wedge *w, double x,
-			     double y, double rad);
+int camera_wedge_hits_circle(const struct camera_wedge *w, double x, double y,
+			     double rad);
 
 struct camera_grid {
 	double x0, y0, cell;
 	uint32_t nx, ny;
 	size_t box_count;
-	uint32_t *box_start;   /* nx * ny + 1: CSR of box indices by cell */
+	uint32_t *box_start; /* nx * ny + 1: CSR of box indices by cell */
 	uint32_t *box_items;
-	double *box_circle;    /* per box: centre x, y and radius */
-	uint32_t *box_seen;    /* per box: stamp of the last query */
+	double *box_circle; /* per box: centre x, y and radius */
+	uint32_t *box_seen; /* per box: stamp of the last query */
 	uint32_t stamp;
 	size_t robot_cap;
 	uint32_t *robot_start; /* nx * ny + 1: CSR of robot indices */
 	uint32_t *robot_items;
-	uint32_t *robot_cell;  /* scratch: each robot's cell */
+	uint32_t *robot_cell; /* scratch: each robot's cell */
 };
 
 /*
@@ -51,8 +51,8 @@ struct camera_grid {
  * -1 when memory runs out (g is then empty but can be freed or rebuilt).
  */
 int camera_grid_build(struct camera_grid *g, double width, double height,
-		      const struct camera_box_corners *boxes,
-		      size_t box_count, size_t robot_cap, double range_m);
+		      const struct camera_box_corners *boxes, size_t box_count,
+		      size_t robot_cap, double range_m);
 
 /* Bucket robots[0..count-1] (count <= robot_cap) by cell. */
 void camera_grid_place_robots(struct camera_grid *g,

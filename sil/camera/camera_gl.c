@@ -17,7 +17,7 @@
 
 struct camera_gl {
 	OSMesaContext ctx;
-	void *colour;       /* OSMesa's colour buffer, ours to own */
+	void *colour; /* OSMesa's colour buffer, ours to own */
 	uint32_t width, height;
 };
 
@@ -27,11 +27,11 @@ static int make_current(struct camera_gl *gl)
 		return 0;
 	return OSMesaMakeCurrent(gl->ctx, gl->colour, GL_UNSIGNED_BYTE,
 				 (GLsizei)gl->width, (GLsizei)gl->height) ?
-	       0 : -1;
+		       0 :
+		       -1;
 }
 
-static void set_state(const struct camera_gl *gl,
-		      const uint8_t background[3])
+static void set_state(const struct camera_gl *gl, const uint8_t background[3])
 {
 	glViewport(0, 0, (GLsizei)gl->width, (GLsizei)gl->height);
 	glDisable(GL_DITHER);

@@ -10,11 +10,11 @@
 #include "camera/camera.h"
 
 static const uint8_t palette[][3] = {
-	[SCENE_GREY] = { 140, 140, 140 },  /* walls, blocks */
-	[SCENE_RED] = { 255, 0, 0 },       /* Home: hue 0 */
-	[SCENE_BLUE] = { 0, 64, 255 },     /* the object: hue 225 */
-	[SCENE_GREEN] = { 0, 200, 0 },     /* a robot: hue 120 */
-	[SCENE_ORANGE] = { 255, 128, 0 },  /* a guide: hue 30 */
+	[SCENE_GREY] = { 140, 140, 140 }, /* walls, blocks */
+	[SCENE_RED] = { 255, 0, 0 },      /* Home: hue 0 */
+	[SCENE_BLUE] = { 0, 64, 255 },    /* the object: hue 225 */
+	[SCENE_GREEN] = { 0, 200, 0 },    /* a robot: hue 120 */
+	[SCENE_ORANGE] = { 255, 128, 0 }, /* a guide: hue 30 */
 };
 
 /* Floor and sky alike: dark and unsaturated (docs/camera.md, "Floor"). */

@@ -7,7 +7,7 @@
 #include "camera/camera.h"
 #include "camera_view.h"
 
-#define CAMERA_HEIGHT_M 0.085  /* on top of the 0.07 m shell */
+#define CAMERA_HEIGHT_M 0.085 /* on top of the 0.07 m shell */
 #define CAMERA_BAND_ROWS 8
 #define CAMERA_BAND_DEG 8.0
 

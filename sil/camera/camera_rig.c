@@ -30,18 +30,18 @@
 struct camera_rig {
 	struct camera_params p;
 	size_t robot_count;
-	uint32_t cols, rows;        /* strips across and down */
-	uint32_t fb_width;          /* framebuffer width, pixels */
+	uint32_t cols, rows; /* strips across and down */
+	uint32_t fb_width;   /* framebuffer width, pixels */
 	struct camera_gl *gl;
-	uint8_t *pixels;            /* read back: fb_width x used rows, RGBA */
-	uint32_t *slot_robot;       /* the robot in each strip this frame */
+	uint8_t *pixels;      /* read back: fb_width x used rows, RGBA */
+	uint32_t *slot_robot; /* the robot in each strip this frame */
 	uint32_t *cand_robots;
 	uint32_t *cand_boxes;
 	struct camera_vbuf vbuf;
 	struct camera_grid grid;
-	int have_static;            /* the copy below matches the grid */
+	int have_static; /* the copy below matches the grid */
 	double arena_width, arena_height;
-	struct scene_box *boxes;    /* copy of the static boxes */
+	struct scene_box *boxes; /* copy of the static boxes */
 	struct camera_box_corners *corners;
 	size_t box_count;
 	uint8_t rgba[COLOURS][4];
@@ -69,8 +69,7 @@ static int layout(const struct camera_params *p, size_t n, uint32_t *cols,
 }
 
 struct camera_rig *camera_rig_create(const struct camera_params *p,
-				     size_t robot_count, char *err,
-				     size_t len)
+				     size_t robot_count, char *err, size_t len)
 {
 	struct camera_rig *rig;
 	uint8_t bg[3];
@@ -87,14 +86,16 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 	rig->p = *p;
 	rig->robot_count = robot_count;
 	if (layout(p, robot_count, &rig->cols, &rig->rows) != 0) {
-		snprintf(err, len, "camera: %zu cameras of %ux%u do not fit "
-			 "one framebuffer", robot_count,
-			 (unsigned)p->width_px, (unsigned)p->band_rows);
+		snprintf(err, len,
+			 "camera: %zu cameras of %ux%u do not fit "
+			 "one framebuffer",
+			 robot_count, (unsigned)p->width_px,
+			 (unsigned)p->band_rows);
 		goto fail;
 	}
 	rig->fb_width = rig->cols * p->width_px;
-	rig->pixels = malloc((size_t)rig->fb_width * rig->rows *
-			     p->band_rows * 4);
+	rig->pixels = malloc(
+		(size_t)rig->fb_width * rig->rows * p->band_rows * 4);
 	rig->slot_robot = calloc(robot_count, sizeof(*rig->slot_robot));
 	rig->cand_robots = calloc(robot_count, sizeof(*rig->cand_robots));
 	if (!rig->pixels || !rig->slot_robot || !rig->cand_robots)
@@ -104,8 +105,8 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 		rig->rgba[c][3] = 255;
 	}
 	camera_background_rgb(bg);
-	rig->gl = camera_gl_create(rig->fb_width, rig->rows * p->band_rows,
-				   bg, err, len);
+	rig->gl = camera_gl_create(rig->fb_width, rig->rows * p->band_rows, bg,
+				   err, len);
 	if (rig->gl == NULL)
 		goto fail;
 	return rig;
@@ -236,8 +237,7 @@ int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
 	memset(&rig->stats, 0, sizeof(rig->stats));
 	if (sync_static(rig, scene) != 0)
 		return -1;
-	camera_grid_place_robots(&rig->grid, scene->robots,
-				 scene->robot_count);
+	camera_grid_place_robots(&rig->grid, scene->robots, scene->robot_count);
 	camera_vbuf_clear(&rig->vbuf);
 	for (i = 0; i < scene->robot_count; i++) {
 		if (want != NULL && !want[i])
@@ -258,8 +258,7 @@ int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
 		size_t x0 = (size_t)(s % rig->cols) * p->width_px;
 		size_t y0 = (size_t)(s / rig->cols) * p->band_rows;
 
-		camera_band_reduce(rig->pixels +
-				   (y0 * rig->fb_width + x0) * 4,
+		camera_band_reduce(rig->pixels + (y0 * rig->fb_width + x0) * 4,
 				   rig->fb_width, p->width_px, p->band_rows,
 				   lines + rig->slot_robot[s] * line_bytes);
 	}

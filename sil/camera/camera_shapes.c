@@ -32,8 +32,8 @@ void camera_box_corners_init(struct camera_box_corners *out,
 }
 
 void camera_shape_box(const struct camera_view *v,
-		      const struct camera_box_corners *b,
-		      const uint8_t rgba[4], struct camera_vbuf *out)
+		      const struct camera_box_corners *b, const uint8_t rgba[4],
+		      struct camera_vbuf *out)
 {
 	struct camera_clip low[4], high[4], quad[4];
 	int i, projected = 0;
@@ -53,8 +53,7 @@ void camera_shape_box(const struct camera_view *v,
 			for (k = 0; k < 4; k++) {
 				low[k] = camera_view_point(v, b->x[k], b->y[k],
 							   0.0);
-				high[k] = camera_view_point(v, b->x[k],
-							    b->y[k],
+				high[k] = camera_view_point(v, b->x[k], b->y[k],
 							    b->height);
 			}
 			projected = 1;
@@ -125,8 +124,8 @@ void camera_shape_cylinder(const struct camera_view *v,
 		ux = nx;
 	}
 	for (j = 0; j < k; j++) {
-		struct camera_clip quad[4] = { low[j], low[j + 1],
-					       high[j + 1], high[j] };
+		struct camera_clip quad[4] = { low[j], low[j + 1], high[j + 1],
+					       high[j] };
 
 		camera_view_polygon(v, quad, 4, rgba, out);
 	}

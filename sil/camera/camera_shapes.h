@@ -25,8 +25,8 @@ void camera_box_corners_init(struct camera_box_corners *out,
 
 /* Append what v sees of the box to out, in rgba. */
 void camera_shape_box(const struct camera_view *v,
-		      const struct camera_box_corners *b,
-		      const uint8_t rgba[4], struct camera_vbuf *out);
+		      const struct camera_box_corners *b, const uint8_t rgba[4],
+		      struct camera_vbuf *out);
 
 /* Append what v sees of the upright cylinder c to out, in rgba. Nothing
  * when the camera is inside it. */

@@ -29,16 +29,15 @@ int camera_params_valid(const struct camera_params *p)
 		return 0;
 	if (p->fov_rad <= 0.0 || p->fov_rad >= CAMERA_PI * 0.99)
 		return 0;
-	if (p->band_rad <= 0.0 || fabs(p->pitch_rad) + p->band_rad / 2.0 >=
-				  half * 0.99)
+	if (p->band_rad <= 0.0 ||
+	    fabs(p->pitch_rad) + p->band_rad / 2.0 >= half * 0.99)
 		return 0;
 	return p->range_m > 0.0 && p->height_m > 0.0;
 }
 
 void camera_view_init(struct camera_view *v, const struct camera_params *p,
 		      const struct scene_cylinder *robot, double near_m,
-		      uint32_t col, uint32_t row, uint32_t cols,
-		      uint32_t rows)
+		      uint32_t col, uint32_t row, uint32_t cols, uint32_t rows)
 {
 	double tan_h = tan(p->fov_rad / 2.0), tan_v = tan(p->band_rad / 2.0);
 	double n = near_m, f = p->range_m, widest;

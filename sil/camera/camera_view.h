@@ -40,15 +40,15 @@ struct camera_clip {
 };
 
 struct camera_view {
-	double cx, cy, cz;        /* camera position */
-	double fx, fy;            /* heading (unit, horizontal) */
+	double cx, cy, cz; /* camera position */
+	double fx, fy;     /* heading (unit, horizontal) */
 	double cos_pitch, sin_pitch;
 	double inv_tan_h, inv_tan_v;
-	double depth_a, depth_b;  /* z_clip = depth_a * depth + depth_b */
+	double depth_a, depth_b; /* z_clip = depth_a * depth + depth_b */
 	double strip_sx, strip_ox, strip_sy, strip_oy;
-	double half_h;            /* widest horizontal half-angle seen */
+	double half_h; /* widest horizontal half-angle seen */
 	double range;
-	double px_rad;            /* horizontal angle of one pixel */
+	double px_rad; /* horizontal angle of one pixel */
 };
 
 /*
@@ -58,8 +58,7 @@ struct camera_view {
  */
 void camera_view_init(struct camera_view *v, const struct camera_params *p,
 		      const struct scene_cylinder *robot, double near_m,
-		      uint32_t col, uint32_t row, uint32_t cols,
-		      uint32_t rows);
+		      uint32_t col, uint32_t row, uint32_t cols, uint32_t rows);
 
 /* Non-zero when p describes a camera that can be rendered. */
 int camera_params_valid(const struct camera_params *p);

@@ -11,8 +11,8 @@
 
 #include "errmsg.h"
 
-static int join_path(char *out, size_t size, const char *dir,
-		     const char *name, const char *suffix)
+static int join_path(char *out, size_t size, const char *dir, const char *name,
+		     const char *suffix)
 {
 	int n;
 
@@ -53,8 +53,8 @@ int report_file_open(struct report_file *f, const char *dir, const char *name,
 	}
 	snprintf(suffix, sizeof(suffix), ".tmp.%ld", (long)getpid());
 	if (join_path(f->path, sizeof(f->path), dir, name, "") != 0 ||
-	    join_path(f->tmp_path, sizeof(f->tmp_path), dir, name,
-		      suffix) != 0) {
+	    join_path(f->tmp_path, sizeof(f->tmp_path), dir, name, suffix) !=
+		    0) {
 		/* Not the path itself: it would crowd out the reason. */
 		report_errf(err, len, "%s in a %zu-byte folder name: %s", name,
 			    strlen(dir), strerror(ENAMETOOLONG));

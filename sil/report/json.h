@@ -23,8 +23,8 @@ struct json_writer {
 	bool is_object[JSON_MAX_DEPTH + 1]; /* [d]: container at depth d */
 	bool compact[JSON_MAX_DEPTH + 1];
 	bool has_items[JSON_MAX_DEPTH + 1];
-	bool after_key;                     /* the next value is a member's */
-	bool done;                          /* the top-level value is written */
+	bool after_key; /* the next value is a member's */
+	bool done;      /* the top-level value is written */
 	bool failed;
 };
 

@@ -14,7 +14,7 @@
 #define MIN_ROBOT_RADIUS_PX 3.0
 #define RING_GAP_PX 1.5
 #define RING_WIDTH_PX 2.0
-#define TICK_BEYOND_PX 2.0  /* the heading tick sticks out of the disc */
+#define TICK_BEYOND_PX 2.0 /* the heading tick sticks out of the disc */
 #define TICK_HALF_WIDTH_PX 0.75
 #define PATH_HALF_WIDTH_PX 1.0
 

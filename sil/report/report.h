@@ -49,10 +49,10 @@ int report_make_dir(const char *path, char *err, size_t len);
 
 /* One robot as it ended the run. */
 struct report_robot_final {
-	unsigned id;         /* the robot's index in the scenario */
-	const char *state;   /* firmware state name; NULL is written as null */
+	unsigned id;       /* the robot's index in the scenario */
+	const char *state; /* firmware state name; NULL is written as null */
 	double x, y, yaw;
-	bool guide;          /* its shell shows the guide colour */
+	bool guide; /* its shell shows the guide colour */
 };
 
 /*
@@ -61,19 +61,19 @@ struct report_robot_final {
  * NaN or infinity).
  */
 struct report_result {
-	const char *scenario;     /* the scenario file's path */
+	const char *scenario; /* the scenario file's path */
 	uint32_t seed;
-	size_t robots;            /* entries in robots_final */
-	bool success;             /* the object touched Home */
-	bool interrupted;         /* the run was cut short (Ctrl-C) */
-	double sim_time_s;        /* simulated time when the run stopped */
-	double time_to_home_s;    /* written as null unless success */
-	double guide_phase_s;     /* sim time the last guide took its place;
+	size_t robots;         /* entries in robots_final */
+	bool success;          /* the object touched Home */
+	bool interrupted;      /* the run was cut short (Ctrl-C) */
+	double sim_time_s;     /* simulated time when the run stopped */
+	double time_to_home_s; /* written as null unless success */
+	double guide_phase_s;  /* sim time the last guide took its place;
 				     written as null when guide_count is 0 */
 	size_t guide_count;
 	const struct report_point *guide_positions; /* guide_count entries */
-	double wall_time_s;       /* the only two fields that may differ */
-	double real_time_factor;  /* between runs with the same seed */
+	double wall_time_s;      /* the only two fields that may differ */
+	double real_time_factor; /* between runs with the same seed */
 	const struct report_robot_final *robots_final; /* robots entries */
 };
 
@@ -164,8 +164,8 @@ const char *report_snapshot_name(double time_s,
  * Fails on an arena that is not positive and finite, out of memory, a
  * libpng error or a file error.
  */
-int report_snapshot_write(const char *dir, const struct scene *scene,
-			  char *err, size_t len);
+int report_snapshot_write(const char *dir, const struct scene *scene, char *err,
+			  size_t len);
 
 /*
  * Write dir/overview.png: *scene (normally the final one), the object's
@@ -175,7 +175,7 @@ int report_snapshot_write(const char *dir, const struct scene *scene,
  */
 int report_overview_write(const char *dir, const struct scene *scene,
 			  const struct report_traj *traj,
-			  const struct report_point *guides,
-			  size_t guide_count, char *err, size_t len);
+			  const struct report_point *guides, size_t guide_count,
+			  char *err, size_t len);
 
 #endif /* SIL_REPORT_H */

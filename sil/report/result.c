@@ -50,8 +50,7 @@ static void write_robot(struct json_writer *w,
 }
 
 /* Build the document; the caller checks json_finish(). */
-static void write_document(struct json_writer *w,
-			   const struct report_result *r)
+static void write_document(struct json_writer *w, const struct report_result *r)
 {
 	size_t i;
 

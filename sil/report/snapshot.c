@@ -41,16 +41,16 @@ static int begin(struct raster *r, const char *dir, const struct scene *scene,
 	}
 	if (render_begin(r, scene) != 0) {
 		report_errf(err, len, "%s: %s", name,
-			    errno == EINVAL ? "arena size not positive"
-					    : strerror(errno));
+			    errno == EINVAL ? "arena size not positive" :
+					      strerror(errno));
 		return -1;
 	}
 	return 0;
 }
 
 /* Encode r into dir/name, whole. */
-static int write_png(const char *dir, const char *name,
-		     const struct raster *r, char *err, size_t len)
+static int write_png(const char *dir, const char *name, const struct raster *r,
+		     char *err, size_t len)
 {
 	struct report_file f;
 	char why[200];
@@ -65,8 +65,8 @@ static int write_png(const char *dir, const char *name,
 	return report_file_commit(&f, err, len);
 }
 
-int report_snapshot_write(const char *dir, const struct scene *scene,
-			  char *err, size_t len)
+int report_snapshot_write(const char *dir, const struct scene *scene, char *err,
+			  size_t len)
 {
 	char name[REPORT_SNAPSHOT_NAME_MAX];
 	struct raster r;
@@ -83,8 +83,8 @@ int report_snapshot_write(const char *dir, const struct scene *scene,
 
 int report_overview_write(const char *dir, const struct scene *scene,
 			  const struct report_traj *traj,
-			  const struct report_point *guides,
-			  size_t guide_count, char *err, size_t len)
+			  const struct report_point *guides, size_t guide_count,
+			  char *err, size_t len)
 {
 	static const char name[] = "overview.png";
 	struct raster r;

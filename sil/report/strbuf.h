@@ -9,13 +9,16 @@
 #include <stddef.h>
 
 struct strbuf {
-	char *data;  /* NUL-terminated once anything was appended */
-	size_t len;  /* bytes in data, without the NUL */
+	char *data; /* NUL-terminated once anything was appended */
+	size_t len; /* bytes in data, without the NUL */
 	size_t cap;
 	bool failed; /* an append ran out of memory; data is then incomplete */
 };
 
-#define STRBUF_INIT { NULL, 0, 0, false }
+#define STRBUF_INIT \
+	{ \
+		NULL, 0, 0, false \
+	}
 
 void strbuf_append(struct strbuf *b, const char *bytes, size_t n);
 void strbuf_puts(struct strbuf *b, const char *s);

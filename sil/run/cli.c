@@ -47,16 +47,17 @@ static int parse_count(const char *opt, const char *s, unsigned long max,
 	errno = 0;
 	v = strtoul(s, &end, 10);
 	if (*s == '\0' || *s == '-' || *end != '\0' || errno != 0 || v > max) {
-		snprintf(err, len, "%s: '%s' is not a whole number from 0 to %lu",
-			 opt, s, max);
+		snprintf(err, len,
+			 "%s: '%s' is not a whole number from 0 to %lu", opt, s,
+			 max);
 		return -1;
 	}
 	*out = v;
 	return 0;
 }
 
-static int parse_seconds(const char *opt, const char *s, double *out,
-			 char *err, size_t len)
+static int parse_seconds(const char *opt, const char *s, double *out, char *err,
+			 size_t len)
 {
 	char *end;
 	double v;
@@ -65,8 +66,9 @@ static int parse_seconds(const char *opt, const char *s, double *out,
 	v = strtod(s, &end);
 	if (*s == '\0' || *end != '\0' || errno != 0 || !isfinite(v) ||
 	    v <= 0.0) {
-		snprintf(err, len, "%s: '%s' is not a positive number of seconds",
-			 opt, s);
+		snprintf(err, len,
+			 "%s: '%s' is not a positive number of seconds", opt,
+			 s);
 		return -1;
 	}
 	*out = v;
@@ -93,8 +95,10 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		}
 		if (strncmp(a, "--", 2) != 0) {
 			if (cli->scenario_path != NULL) {
-				snprintf(err, len, "one scenario only: '%s' and "
-					 "'%s'", cli->scenario_path, a);
+				snprintf(err, len,
+					 "one scenario only: '%s' and "
+					 "'%s'",
+					 cli->scenario_path, a);
 				return -1;
 			}
 			cli->scenario_path = a;
@@ -104,7 +108,8 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
 		    strcmp(a, "--lcm-url")) {
-			snprintf(err, len, "unknown option '%s' (see --help)", a);
+			snprintf(err, len, "unknown option '%s' (see --help)",
+				 a);
 			return -1;
 		}
 		if (v == NULL) {
@@ -121,7 +126,8 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 			if (parse_count(a, v, 100000ul, &n, err, len))
 				return -1;
 			if (n == 0) {
-				snprintf(err, len, "--robots: needs at least 1");
+				snprintf(err, len,
+					 "--robots: needs at least 1");
 				return -1;
 			}
 			cli->robots = n;

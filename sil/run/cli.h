@@ -12,8 +12,8 @@ struct cli {
 	const char *scenario_path;
 	int has_seed;
 	uint32_t seed;
-	size_t robots;          /* 0: the scenario's count */
-	double until_s;         /* 0: the scenario's limit */
+	size_t robots;  /* 0: the scenario's count */
+	double until_s; /* 0: the scenario's limit */
 	const char *out_dir;
 	double snapshot_every_s;
 	const char *lcm_log;

@@ -38,8 +38,10 @@ static void print_phases(const struct sim_summary *s)
 	for (p = 0; p < SIM_PHASE_COUNT; p++)
 		printf(" %s %.0f%%", sim_phase_names[p],
 		       total > 0.0 ? 100.0 * s->phase_wall_s[p] / total : 0.0);
-	printf(" (other %.0f%%)\n", s->wall_time_s > 0.0 ?
-	       100.0 * (s->wall_time_s - total) / s->wall_time_s : 0.0);
+	printf(" (other %.0f%%)\n",
+	       s->wall_time_s > 0.0 ?
+		       100.0 * (s->wall_time_s - total) / s->wall_time_s :
+		       0.0);
 }
 
 static int run(struct scenario *sc, double span, struct sim_summary *sum)
@@ -82,8 +84,9 @@ static int bench_file(const char *name, double span)
 	rc = run(sc, span, &sum);
 	if (rc == 0) {
 		printf("%-5s %4zu robots  %7.1f sim s in %7.2f wall s  "
-		       "%8.1fx real time\n", name, sc->robots.count,
-		       sum.sim_time_s, sum.wall_time_s, sum.real_time_factor);
+		       "%8.1fx real time\n",
+		       name, sc->robots.count, sum.sim_time_s, sum.wall_time_s,
+		       sum.real_time_factor);
 		print_phases(&sum);
 	}
 	scenario_free(sc);
@@ -134,9 +137,11 @@ int main(int argc, char **argv)
 			return 0;
 		} else if (a + 1 < argc && strcmp(argv[a], "--span") == 0) {
 			span = atof(argv[++a]);
-		} else if (a + 1 < argc && strcmp(argv[a], "--scale-span") == 0) {
+		} else if (a + 1 < argc &&
+			   strcmp(argv[a], "--scale-span") == 0) {
 			scale_span = atof(argv[++a]);
-		} else if (a + 1 < argc && strcmp(argv[a], "--max-robots") == 0) {
+		} else if (a + 1 < argc &&
+			   strcmp(argv[a], "--max-robots") == 0) {
 			max_robots = (size_t)atol(argv[++a]);
 		} else {
 			fprintf(stderr, "sil_bench: unknown argument '%s'\n",
@@ -169,7 +174,8 @@ int main(int argc, char **argv)
 			failed = 1;
 			continue;
 		}
-		cost = 1e6 * sum.wall_time_s / ((double)sizes[i] * sum.sim_time_s);
+		cost = 1e6 * sum.wall_time_s /
+		       ((double)sizes[i] * sum.sim_time_s);
 		if (i == 0)
 			base = cost;
 		printf("%6zu   %9.1f   %6.2f   %14.1f   %5.2f\n", sizes[i],

@@ -25,9 +25,9 @@ struct sim {
 	struct sensor_bus *bus;
 	struct sim_actuators act;
 	size_t robots;
-	struct fw *fw;             /* one firmware instance per robot */
-	struct world_rng *noise;   /* one sensor noise source per robot */
-	uint8_t *lines;            /* every robot's camera line, RGB */
+	struct fw *fw;           /* one firmware instance per robot */
+	struct world_rng *noise; /* one sensor noise source per robot */
+	uint8_t *lines;          /* every robot's camera line, RGB */
 	uint8_t *was_guide;
 	struct report_point *guide_at; /* where each guide took its place */
 	size_t guide_count, guide_capacity;
@@ -87,8 +87,8 @@ void sim_destroy(struct sim *s)
 	free(s);
 }
 
-struct sim *sim_create(const struct scenario *sc,
-		       const struct sim_options *opt, char *err, size_t len)
+struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
+		       char *err, size_t len)
 {
 	const struct scenario_camera *cam = &sc->sensors.camera;
 	struct camera_params cp;
@@ -108,8 +108,7 @@ struct sim *sim_create(const struct scenario *sc,
 	s->lines = calloc(s->robots, (size_t)cam->width_px * 3);
 	s->was_guide = calloc(s->robots, 1);
 	s->traj = report_traj_create(s->robots);
-	if (!s->fw || !s->noise || !s->lines || !s->was_guide ||
-	    !s->traj)
+	if (!s->fw || !s->noise || !s->lines || !s->was_guide || !s->traj)
 		goto out_of_memory;
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
@@ -137,7 +136,8 @@ struct sim *sim_create(const struct scenario *sc,
 		if (fw_init(&s->fw[i], NULL,
 			    (uint32_t)robot_seed(sc->sim.seed, i, 2),
 			    sensor_bus_hal(s->bus, i)) != FW_OK) {
-			snprintf(err, len, "robot %zu: firmware init failed", i);
+			snprintf(err, len, "robot %zu: firmware init failed",
+				 i);
 			goto fail;
 		}
 	}
@@ -339,7 +339,8 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		steps_per(1.0 / s->sc->sensors.camera.frame_rate_hz, dt);
 	const long traj_every = steps_per(s->opt.trajectory_period_s, dt);
 	const long snap_every = s->opt.snapshot_every_s > 0.0 ?
-		steps_per(s->opt.snapshot_every_s, dt) : 0;
+					steps_per(s->opt.snapshot_every_s, dt) :
+					0;
 	const long last_step = lround(until / dt);
 	struct progress prog;
 	double start = wall_clock_s(), t = 0.0, mark;
@@ -360,8 +361,10 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		if (k % fw_every == 0) {
 			sensor_bus_set_time(s->bus, t);
 			if (publish_sensors(s, k % image_every == 0) != 0) {
-				snprintf(err, len, "t=%.2f s: camera or sensor "
-					 "bus failed", t);
+				snprintf(err, len,
+					 "t=%.2f s: camera or sensor "
+					 "bus failed",
+					 t);
 				out->outcome = SIM_FAILED;
 				break;
 			}
@@ -407,8 +410,8 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	out->guides = s->guide_count;
 	out->guide_phase_s = s->guide_count ? s->last_guide_s : -1.0;
 	out->wall_time_s = wall_clock_s() - start;
-	out->real_time_factor = out->wall_time_s > 0.0 ?
-				t / out->wall_time_s : 0.0;
+	out->real_time_factor = out->wall_time_s > 0.0 ? t / out->wall_time_s :
+							 0.0;
 	if (s->opt.out_dir != NULL && out->outcome != SIM_FAILED &&
 	    write_outputs(s, out, err, len) != 0)
 		out->outcome = SIM_FAILED;

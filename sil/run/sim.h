@@ -23,13 +23,13 @@
 #define SIM_FIRMWARE_TICK_S 0.05
 
 struct sim_options {
-	double until_s;          /* stop here (<= 0: the scenario's limit) */
-	const char *lcm_url;     /* NULL: "memq://" */
-	const char *lcm_log;     /* NULL: no event log */
-	const char *out_dir;     /* NULL: no files */
-	double snapshot_every_s; /* <= 0: no snapshots (needs out_dir) */
+	double until_s;             /* stop here (<= 0: the scenario's limit) */
+	const char *lcm_url;        /* NULL: "memq://" */
+	const char *lcm_log;        /* NULL: no event log */
+	const char *out_dir;        /* NULL: no files */
+	double snapshot_every_s;    /* <= 0: no snapshots (needs out_dir) */
 	double trajectory_period_s; /* CSV sampling, default 0.5 */
-	int progress;            /* print a live progress line on stderr */
+	int progress;               /* print a live progress line on stderr */
 };
 
 struct sim_options sim_options_default(void);
@@ -56,8 +56,8 @@ extern const char *const sim_phase_names[SIM_PHASE_COUNT];
 struct sim_summary {
 	enum sim_outcome outcome;
 	double sim_time_s;
-	double time_to_home_s;  /* < 0 when not reached */
-	double guide_phase_s;   /* < 0 without guides */
+	double time_to_home_s; /* < 0 when not reached */
+	double guide_phase_s;  /* < 0 without guides */
 	size_t guides;
 	double wall_time_s;
 	double real_time_factor;
@@ -72,8 +72,8 @@ struct sim;
  * must outlive the run. Returns NULL with a message in err (len bytes) when
  * a part cannot be set up or the output folder cannot be made.
  */
-struct sim *sim_create(const struct scenario *sc,
-		       const struct sim_options *opt, char *err, size_t len);
+struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
+		       char *err, size_t len);
 void sim_destroy(struct sim *s);
 
 /*

@@ -24,8 +24,8 @@ static inline uint64_t scenario_prng_next(struct scenario_prng *p)
 }
 
 /* Uniform in [lo, hi). */
-static inline double scenario_prng_uniform(struct scenario_prng *p,
-					   double lo, double hi)
+static inline double scenario_prng_uniform(struct scenario_prng *p, double lo,
+					   double hi)
 {
 	double unit = (double)(scenario_prng_next(p) >> 11) * 0x1.0p-53;
 

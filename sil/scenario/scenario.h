@@ -39,33 +39,34 @@ struct scenario_pose {
 };
 
 struct scenario_camera {
-	uint16_t width_px;      /* pixels across the line; default 128 */
-	double fov_rad;         /* horizontal field of view; default 60 deg */
-	double frame_rate_hz;   /* default 10 */
-	double range_m;         /* nothing farther is seen; default 6 */
+	uint16_t width_px;       /* pixels across the line; default 128 */
+	double fov_rad;          /* horizontal field of view; default 60 deg */
+	double frame_rate_hz;    /* default 10 */
+	double range_m;          /* nothing farther is seen; default 6 */
 	struct scenario_src src; /* the sensors.camera section */
 };
 
 struct scenario {
-	char path[512];         /* the file it came from ("" if made in code) */
-	char name[64];          /* default: the file's name without .yaml */
+	char path[512]; /* the file it came from ("" if made in code) */
+	char name[64];  /* default: the file's name without .yaml */
 
 	struct {
-		double width, height;   /* boundary walls are made from these */
-		double wall_height;     /* default 0.2 */
-		double wall_thickness;  /* default 0.05 */
+		double width, height;  /* boundary walls are made from these */
+		double wall_height;    /* default 0.2 */
+		double wall_thickness; /* default 0.05 */
 		/* The free floor is [0,width] x [0,height]; the boundary
 		 * walls stand outside it, wall_thickness thick. */
 		struct scenario_src src; /* the arena section */
 	} arena;
 
 	size_t wall_count;
-	struct scenario_wall *walls;   /* interior walls, owned */
+	struct scenario_wall *walls; /* interior walls, owned */
 	size_t block_count;
 	struct scenario_block *blocks; /* owned */
 
 	struct {
-		double x, y, radius, height; /* default radius 0.25, height 0.1 */
+		double x, y, radius,
+			height; /* default radius 0.25, height 0.1 */
 		struct scenario_src src;
 	} home;
 
@@ -93,16 +94,16 @@ struct scenario {
 	} robots;
 
 	struct {
-		double ir_noise;      /* relative s.d. of IR counts, default 0.05 */
-		double sonar_noise_cm;/* s.d. of sonar range, default 1 */
+		double ir_noise; /* relative s.d. of IR counts, default 0.05 */
+		double sonar_noise_cm; /* s.d. of sonar range, default 1 */
 		struct scenario_camera camera;
 		struct scenario_src src; /* the sensors section */
 	} sensors;
 
 	struct {
-		double physics_step_s; /* default 0.01 */
-		double time_limit_s;   /* default 3600 */
-		uint32_t seed;         /* default 1 */
+		double physics_step_s;   /* default 0.01 */
+		double time_limit_s;     /* default 3600 */
+		uint32_t seed;           /* default 1 */
 		struct scenario_src src; /* the sim section */
 	} sim;
 };
@@ -118,8 +119,8 @@ struct scenario_error {
  * Print err as "FILE:LINE:COLUMN: message" (or "FILE: message" without a
  * position) into buf. Returns buf.
  */
-const char *scenario_error_format(const struct scenario_error *err,
-				  char *buf, size_t len);
+const char *scenario_error_format(const struct scenario_error *err, char *buf,
+				  size_t len);
 
 /* A scenario with every default filled in, no walls and zero robots;
  * caller frees with scenario_free(). NULL only when out of memory.

@@ -44,8 +44,8 @@ int scenario_error_set(struct scenario_error *err, const char *file,
 	return -1;
 }
 
-const char *scenario_error_format(const struct scenario_error *err,
-				  char *buf, size_t len)
+const char *scenario_error_format(const struct scenario_error *err, char *buf,
+				  size_t len)
 {
 	const char *file;
 
@@ -58,8 +58,8 @@ const char *scenario_error_format(const struct scenario_error *err,
 	/* A scenario made in code has no file: still say what failed. */
 	file = err->file[0] ? err->file : "(scenario)";
 	if (err->line > 0)
-		snprintf(buf, len, "%s:%d:%d: %s", file, err->line,
-			 err->column, err->message);
+		snprintf(buf, len, "%s:%d:%d: %s", file, err->line, err->column,
+			 err->message);
 	else
 		snprintf(buf, len, "%s: %s", file, err->message);
 	return buf;

@@ -14,9 +14,8 @@ const struct scenario_range scenario_range_height = { 0, 10, 1, 0, " m" };
 const struct scenario_range scenario_range_radius = { 0, 100, 1, 0, " m" };
 const struct scenario_range scenario_range_mass = { 0, 1000, 1, 0, " kg" };
 const struct scenario_range scenario_range_friction = { 0, 10, 0, 0, "" };
-const struct scenario_range scenario_range_robots = {
-	1, SCENARIO_MAX_ROBOTS, 0, 0, ""
-};
+const struct scenario_range scenario_range_robots = { 1, SCENARIO_MAX_ROBOTS, 0,
+						      0, "" };
 const struct scenario_range scenario_range_heading = { -360, 360, 0, 0, " deg" };
 const struct scenario_range scenario_range_ir_noise = { 0, 1, 0, 0, "" };
 const struct scenario_range scenario_range_sonar_noise = { 0, 100, 0, 0, " cm" };
@@ -47,6 +46,6 @@ void scenario_range_explain(const struct scenario_range *r, double v,
 		return;
 	}
 	snprintf(msg, len, "%s must be %s %.10g and %s %.10g%s, not %.10g",
-		 what, r->lo_open ? ">" : ">=", r->lo, r->hi_open ? "<" : "<=",
-		 r->hi, r->unit, v);
+		 what, r->lo_open ? ">" : ">=", r->lo,
+		 r->hi_open ? "<" : "<=", r->hi, r->unit, v);
 }

@@ -19,17 +19,17 @@ struct scenario_range {
 	const char *unit;     /* "" when dimensionless */
 };
 
-extern const struct scenario_range scenario_range_length;     /* (0, 1000] m */
-extern const struct scenario_range scenario_range_thickness;  /* (0, 10] m */
-extern const struct scenario_range scenario_range_height;     /* (0, 10] m */
-extern const struct scenario_range scenario_range_radius;     /* (0, 100] m */
-extern const struct scenario_range scenario_range_mass;       /* (0, 1000] kg */
-extern const struct scenario_range scenario_range_friction;   /* [0, 10] */
-extern const struct scenario_range scenario_range_robots;     /* [1, MAX] */
-extern const struct scenario_range scenario_range_heading;    /* [-360, 360] deg */
-extern const struct scenario_range scenario_range_ir_noise;   /* [0, 1] */
-extern const struct scenario_range scenario_range_sonar_noise;/* [0, 100] cm */
-extern const struct scenario_range scenario_range_width_px;   /* [1, 4096] */
+extern const struct scenario_range scenario_range_length;    /* (0, 1000] m */
+extern const struct scenario_range scenario_range_thickness; /* (0, 10] m */
+extern const struct scenario_range scenario_range_height;    /* (0, 10] m */
+extern const struct scenario_range scenario_range_radius;    /* (0, 100] m */
+extern const struct scenario_range scenario_range_mass;      /* (0, 1000] kg */
+extern const struct scenario_range scenario_range_friction;  /* [0, 10] */
+extern const struct scenario_range scenario_range_robots;    /* [1, MAX] */
+extern const struct scenario_range scenario_range_heading; /* [-360, 360] deg */
+extern const struct scenario_range scenario_range_ir_noise;    /* [0, 1] */
+extern const struct scenario_range scenario_range_sonar_noise; /* [0, 100] cm */
+extern const struct scenario_range scenario_range_width_px;    /* [1, 4096] */
 extern const struct scenario_range scenario_range_fov;        /* (0, 180) deg */
 extern const struct scenario_range scenario_range_frame_rate; /* (0, 1000] Hz */
 extern const struct scenario_range scenario_range_cam_range;  /* (0, 1000] m */

@@ -31,14 +31,15 @@ int scenario_set_robot_count(struct scenario *sc, size_t n,
 	if (n < 1 || n > SCENARIO_MAX_ROBOTS)
 		return scenario_error_set(err, sc->path, nowhere,
 					  "the robot count must be 1 to %d, "
-					  "not %zu", SCENARIO_MAX_ROBOTS, n);
+					  "not %zu",
+					  SCENARIO_MAX_ROBOTS, n);
 	if (sc->robots.explicit_poses) {
 		if (n > sc->robots.count)
 			return scenario_error_set(err, sc->path, nowhere,
 						  "%zu robots asked for, but "
 						  "the scenario gives only %zu "
-						  "explicit poses", n,
-						  sc->robots.count);
+						  "explicit poses",
+						  n, sc->robots.count);
 		sc->robots.count = n;
 		return 0;
 	}
@@ -126,7 +127,8 @@ int scenario_place_robots(struct scenario *sc, uint32_t seed,
 	if (n < 1 || n > SCENARIO_MAX_ROBOTS)
 		return scenario_error_set(err, sc->path, sc->robots.count_src,
 					  "the robot count must be 1 to %d, "
-					  "not %zu", SCENARIO_MAX_ROBOTS, n);
+					  "not %zu",
+					  SCENARIO_MAX_ROBOTS, n);
 	if (!(sc->robots.start_area.x1 - sc->robots.start_area.x0 >=
 		      2.0 * KHEPERA_RADIUS_M &&
 	      sc->robots.start_area.y1 - sc->robots.start_area.y0 >=
@@ -150,7 +152,8 @@ int scenario_place_robots(struct scenario *sc, uint32_t seed,
 						  "Home, the object and the "
 						  "other robots after %d tries: "
 						  "enlarge the area or use "
-						  "fewer robots", i + 1, n,
+						  "fewer robots",
+						  i + 1, n,
 						  SCENARIO_PLACE_ATTEMPTS);
 		}
 	}

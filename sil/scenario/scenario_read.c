@@ -28,9 +28,9 @@ static int read_arena(struct yaml_ctx *ctx, yaml_node_t *node,
 	    yaml_read_number(ctx, e[1].value, "arena.height",
 			     &scenario_range_length, &sc->arena.height))
 		return -1;
-	if (e[2].value && yaml_read_number(ctx, e[2].value, "arena.wall_height",
-					   &scenario_range_height,
-					   &sc->arena.wall_height))
+	if (e[2].value &&
+	    yaml_read_number(ctx, e[2].value, "arena.wall_height",
+			     &scenario_range_height, &sc->arena.wall_height))
 		return -1;
 	if (e[3].value &&
 	    yaml_read_number(ctx, e[3].value, "arena.wall_thickness",
@@ -52,13 +52,13 @@ static int read_home(struct yaml_ctx *ctx, yaml_node_t *node,
 	    yaml_require(ctx, &e[0], "home", "position", where) ||
 	    yaml_read_point(ctx, e[0].value, "home.position", xy))
 		return -1;
-	if (e[1].value && yaml_read_number(ctx, e[1].value, "home.radius",
-					   &scenario_range_radius,
-					   &sc->home.radius))
+	if (e[1].value &&
+	    yaml_read_number(ctx, e[1].value, "home.radius",
+			     &scenario_range_radius, &sc->home.radius))
 		return -1;
-	if (e[2].value && yaml_read_number(ctx, e[2].value, "home.height",
-					   &scenario_range_height,
-					   &sc->home.height))
+	if (e[2].value &&
+	    yaml_read_number(ctx, e[2].value, "home.height",
+			     &scenario_range_height, &sc->home.height))
 		return -1;
 	sc->home.x = xy[0];
 	sc->home.y = xy[1];
@@ -115,7 +115,8 @@ static int read_camera(struct yaml_ctx *ctx, yaml_node_t *node,
 			  e))
 		return -1;
 	if (e[0].value) {
-		if (yaml_read_integer(ctx, e[0].value, "sensors.camera.width_px",
+		if (yaml_read_integer(ctx, e[0].value,
+				      "sensors.camera.width_px",
 				      &scenario_range_width_px, &width))
 			return -1;
 		cam->width_px = (uint16_t)width;
@@ -147,9 +148,9 @@ static int read_sensors(struct yaml_ctx *ctx, yaml_node_t *node,
 
 	if (yaml_map_read(ctx, node, "sensors", keys, ARRAY_SIZE(keys), e))
 		return -1;
-	if (e[0].value && yaml_read_number(ctx, e[0].value, "sensors.ir_noise",
-					   &scenario_range_ir_noise,
-					   &sc->sensors.ir_noise))
+	if (e[0].value &&
+	    yaml_read_number(ctx, e[0].value, "sensors.ir_noise",
+			     &scenario_range_ir_noise, &sc->sensors.ir_noise))
 		return -1;
 	if (e[1].value &&
 	    yaml_read_number(ctx, e[1].value, "sensors.sonar_noise_cm",
@@ -173,14 +174,13 @@ static int read_sim(struct yaml_ctx *ctx, yaml_node_t *node,
 
 	if (yaml_map_read(ctx, node, "sim", keys, ARRAY_SIZE(keys), e))
 		return -1;
-	if (e[0].value && yaml_read_number(ctx, e[0].value,
-					   "sim.physics_step_s",
-					   &scenario_range_step,
-					   &sc->sim.physics_step_s))
+	if (e[0].value &&
+	    yaml_read_number(ctx, e[0].value, "sim.physics_step_s",
+			     &scenario_range_step, &sc->sim.physics_step_s))
 		return -1;
-	if (e[1].value && yaml_read_number(ctx, e[1].value, "sim.time_limit_s",
-					   &scenario_range_time_limit,
-					   &sc->sim.time_limit_s))
+	if (e[1].value &&
+	    yaml_read_number(ctx, e[1].value, "sim.time_limit_s",
+			     &scenario_range_time_limit, &sc->sim.time_limit_s))
 		return -1;
 	if (e[2].value) {
 		if (yaml_read_integer(ctx, e[2].value, "sim.seed",
@@ -226,8 +226,8 @@ enum root_key {
 int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 {
 	static const char *const keys[ROOT_KEY_COUNT] = {
-		"name", "arena", "walls", "blocks", "home", "object",
-		"robots", "sensors", "sim"
+		"name",   "arena",  "walls",   "blocks", "home",
+		"object", "robots", "sensors", "sim"
 	};
 	static const enum root_key required[] = { ROOT_ARENA, ROOT_HOME,
 						  ROOT_OBJECT, ROOT_ROBOTS };
@@ -242,7 +242,8 @@ int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 					  "sections (arena, home, object, "
 					  "robots, ...), not a %s",
 					  root->type == YAML_SEQUENCE_NODE ?
-					  "list" : "single value");
+						  "list" :
+						  "single value");
 	if (yaml_map_read(ctx, root, "the scenario", keys, ROOT_KEY_COUNT, e))
 		return -1;
 	for (i = 0; i < ARRAY_SIZE(required); i++)
@@ -268,8 +269,8 @@ int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 		return -1;
 	if (read_home(ctx, e[ROOT_HOME].value, yaml_src(e[ROOT_HOME].key), sc))
 		return -1;
-	if (read_object(ctx, e[ROOT_OBJECT].value,
-			yaml_src(e[ROOT_OBJECT].key), sc))
+	if (read_object(ctx, e[ROOT_OBJECT].value, yaml_src(e[ROOT_OBJECT].key),
+			sc))
 		return -1;
 	if (scenario_read_robots(ctx, e[ROOT_ROBOTS].value,
 				 yaml_src(e[ROOT_ROBOTS].key), sc))

@@ -37,14 +37,14 @@ static int read_wall(struct yaml_ctx *ctx, yaml_node_t *node, size_t index,
 	wall->thickness = sc->arena.wall_thickness;
 	wall->height = sc->arena.wall_height;
 	snprintf(key_what, sizeof(key_what), "%s.thickness", what);
-	if (e[2].value && yaml_read_number(ctx, e[2].value, key_what,
-					   &scenario_range_thickness,
-					   &wall->thickness))
+	if (e[2].value &&
+	    yaml_read_number(ctx, e[2].value, key_what,
+			     &scenario_range_thickness, &wall->thickness))
 		return -1;
 	snprintf(key_what, sizeof(key_what), "%s.height", what);
-	if (e[3].value && yaml_read_number(ctx, e[3].value, key_what,
-					   &scenario_range_height,
-					   &wall->height))
+	if (e[3].value &&
+	    yaml_read_number(ctx, e[3].value, key_what, &scenario_range_height,
+			     &wall->height))
 		return -1;
 	wall->x0 = from[0];
 	wall->y0 = from[1];
@@ -75,9 +75,9 @@ static int read_block(struct yaml_ctx *ctx, yaml_node_t *node, size_t index,
 		return -1;
 	block->height = sc->arena.wall_height;
 	snprintf(key_what, sizeof(key_what), "%s.height", what);
-	if (e[2].value && yaml_read_number(ctx, e[2].value, key_what,
-					   &scenario_range_height,
-					   &block->height))
+	if (e[2].value &&
+	    yaml_read_number(ctx, e[2].value, key_what, &scenario_range_height,
+			     &block->height))
 		return -1;
 	block->x0 = lo[0];
 	block->y0 = lo[1];

@@ -52,9 +52,9 @@ static int read_pose(struct yaml_ctx *ctx, yaml_node_t *node, size_t index,
 	if (yaml_read_point(ctx, e[0].value, key_what, xy))
 		return -1;
 	snprintf(key_what, sizeof(key_what), "%s.heading", what);
-	if (e[1].value && yaml_read_number(ctx, e[1].value, key_what,
-					   &scenario_range_heading,
-					   &heading_deg))
+	if (e[1].value &&
+	    yaml_read_number(ctx, e[1].value, key_what, &scenario_range_heading,
+			     &heading_deg))
 		return -1;
 	pose->x = xy[0];
 	pose->y = xy[1];
@@ -76,8 +76,8 @@ static int read_poses(struct yaml_ctx *ctx, const struct yaml_entry *poses,
 		return scenario_error_set(ctx->err, ctx->file,
 					  yaml_src(poses->value),
 					  "robots.poses must list 1 to %d "
-					  "poses, not %zu", SCENARIO_MAX_ROBOTS,
-					  count);
+					  "poses, not %zu",
+					  SCENARIO_MAX_ROBOTS, count);
 	list = calloc(count, sizeof(*list));
 	if (!list)
 		return scenario_error_set(ctx->err, ctx->file,
@@ -126,8 +126,7 @@ int scenario_read_robots(struct yaml_ctx *ctx, yaml_node_t *node,
 	if (e[ROBOTS_POSES].value) {
 		if (read_poses(ctx, &e[ROBOTS_POSES], sc))
 			return -1;
-		if (e[ROBOTS_COUNT].value &&
-		    (size_t)count != sc->robots.count)
+		if (e[ROBOTS_COUNT].value && (size_t)count != sc->robots.count)
 			return scenario_error_set(ctx->err, ctx->file,
 						  sc->robots.count_src,
 						  "robots.count is %lld but "

@@ -92,13 +92,14 @@ static int check_walls(struct check *c)
 			return scenario_error_set(c->err, sc->path, w->src,
 						  "walls[%zu]: both ends must "
 						  "lie inside the arena "
-						  "[0, %g] x [0, %g] m", i,
-						  sc->arena.width,
+						  "[0, %g] x [0, %g] m",
+						  i, sc->arena.width,
 						  sc->arena.height);
 		if (hypot(w->x1 - w->x0, w->y1 - w->y0) < 0.01)
 			return scenario_error_set(c->err, sc->path, w->src,
 						  "walls[%zu]: from and to are "
-						  "less than 1 cm apart", i);
+						  "less than 1 cm apart",
+						  i);
 	}
 	return 0;
 }
@@ -123,7 +124,8 @@ static int check_blocks(struct check *c)
 		if (!(b->x0 < b->x1 && b->y0 < b->y1))
 			return scenario_error_set(c->err, sc->path, b->src,
 						  "blocks[%zu]: min must be "
-						  "left of and below max", i);
+						  "left of and below max",
+						  i);
 		if (!point_in_arena(sc, b->x0, b->y0) ||
 		    !point_in_arena(sc, b->x1, b->y1))
 			return scenario_error_set(c->err, sc->path, b->src,
@@ -138,8 +140,7 @@ static int check_blocks(struct check *c)
 /* A disc (Home, the object, a robot) inside the arena and clear of every
  * wall and block. */
 static int check_disc_placement(struct check *c, struct scenario_src src,
-				double x, double y, double r,
-				const char *what)
+				double x, double y, double r, const char *what)
 {
 	const struct scenario *sc = c->sc;
 	struct scenario_hit hit;
@@ -150,12 +151,13 @@ static int check_disc_placement(struct check *c, struct scenario_src src,
 		return scenario_error_set(c->err, sc->path, src,
 					  "%s at (%g, %g) with radius %g m "
 					  "does not lie inside the arena "
-					  "[0, %g] x [0, %g] m", what, x, y, r,
-					  sc->arena.width, sc->arena.height);
+					  "[0, %g] x [0, %g] m",
+					  what, x, y, r, sc->arena.width,
+					  sc->arena.height);
 	if (scenario_disc_hits_obstacle(sc, x, y, r, &hit))
 		return scenario_error_set(c->err, sc->path, src,
-					  "%s at (%g, %g) overlaps %s", what,
-					  x, y,
+					  "%s at (%g, %g) overlaps %s", what, x,
+					  y,
 					  scenario_hit_name(sc, &hit, other,
 							    sizeof(other)));
 	return 0;
@@ -201,7 +203,8 @@ static int check_object(struct check *c)
 		return scenario_error_set(c->err, sc->path, src,
 					  "object overlaps home (line %d): it "
 					  "would be at Home before the run "
-					  "starts", sc->home.src.line);
+					  "starts",
+					  sc->home.src.line);
 	return 0;
 }
 
@@ -234,9 +237,9 @@ static int check_pose(struct check *c, size_t i, const char *list)
 		if (scenario_discs_overlap(p->x, p->y, r, q->x, q->y, r))
 			return scenario_error_set(c->err, sc->path, p->src,
 						  "%s at (%g, %g) overlaps "
-						  "%s[%zu] at (%g, %g)", what,
-						  p->x, p->y, list, j, q->x,
-						  q->y);
+						  "%s[%zu] at (%g, %g)",
+						  what, p->x, p->y, list, j,
+						  q->x, q->y);
 	}
 	return 0;
 }
@@ -266,8 +269,9 @@ static int check_start_area(struct check *c)
 		return scenario_error_set(c->err, sc->path, src,
 					  "robots.start_area (%g x %g m) is "
 					  "too small for %zu robots: it holds "
-					  "at most %zu", x1 - x0, y1 - y0,
-					  sc->robots.count, room);
+					  "at most %zu",
+					  x1 - x0, y1 - y0, sc->robots.count,
+					  room);
 	return 0;
 }
 
@@ -312,9 +316,10 @@ static int check_sensors(struct check *c)
 			   cam->fov_rad / SCENARIO_DEG_TO_RAD,
 			   "sensors.camera.fov_deg") ||
 	       check_range(c, cam->src, &scenario_range_frame_rate,
-			   cam->frame_rate_hz, "sensors.camera.frame_rate_hz") ||
-	       check_range(c, cam->src, &scenario_range_cam_range,
-			   cam->range_m, "sensors.camera.range_m");
+			   cam->frame_rate_hz,
+			   "sensors.camera.frame_rate_hz") ||
+	       check_range(c, cam->src, &scenario_range_cam_range, cam->range_m,
+			   "sensors.camera.range_m");
 }
 
 static int check_sim(struct check *c)

@@ -60,8 +60,8 @@ out:
 }
 
 /* Line and column (from 1) of byte offset in text. */
-static struct scenario_src src_of_offset(const unsigned char *text,
-					 size_t len, size_t offset)
+static struct scenario_src src_of_offset(const unsigned char *text, size_t len,
+					 size_t offset)
 {
 	struct scenario_src src = { 1, 1 };
 	size_t i;
@@ -93,7 +93,8 @@ static int parser_error(const yaml_parser_t *parser, const char *path,
 
 	switch (parser->error) {
 	case YAML_MEMORY_ERROR:
-		return scenario_error_set(err, path, src_of_offset(text, len, 0),
+		return scenario_error_set(err, path,
+					  src_of_offset(text, len, 0),
 					  "out of memory while parsing");
 	case YAML_READER_ERROR:
 		return scenario_error_set(err, path,
@@ -152,7 +153,8 @@ int yaml_file_load(const char *path, yaml_document_t *doc,
 	}
 	extra_root = yaml_document_get_root_node(&extra);
 	if (extra_root) {
-		scenario_error_set(err, path, src_of_mark(extra_root->start_mark),
+		scenario_error_set(err, path,
+				   src_of_mark(extra_root->start_mark),
 				   "a second YAML document: a scenario file "
 				   "holds exactly one");
 		yaml_document_delete(&extra);

@@ -143,9 +143,8 @@ static int parse_double(const char *text, double *out)
 	return 0;
 }
 
-int yaml_read_number(struct yaml_ctx *ctx, yaml_node_t *node,
-		     const char *what, const struct scenario_range *range,
-		     double *out)
+int yaml_read_number(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		     const struct scenario_range *range, double *out)
 {
 	double v;
 
@@ -177,9 +176,8 @@ static int is_whole_number_text(const char *text)
 	return 1;
 }
 
-int yaml_read_integer(struct yaml_ctx *ctx, yaml_node_t *node,
-		      const char *what, const struct scenario_range *range,
-		      long long *out)
+int yaml_read_integer(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		      const struct scenario_range *range, long long *out)
 {
 	const char *text;
 	long long v;
@@ -193,7 +191,8 @@ int yaml_read_integer(struct yaml_ctx *ctx, yaml_node_t *node,
 			return scenario_error_set(ctx->err, ctx->file,
 						  yaml_src(node),
 						  "%s: expected a whole number, "
-						  "found %s", what, text);
+						  "found %s",
+						  what, text);
 		return type_error(ctx, node, what, "a whole number");
 	}
 	errno = 0;
@@ -204,16 +203,16 @@ int yaml_read_integer(struct yaml_ctx *ctx, yaml_node_t *node,
 		if (errno == ERANGE)
 			return scenario_error_set(ctx->err, ctx->file,
 						  yaml_src(node),
-						  "%s: %s is far too large", what,
-						  text);
+						  "%s: %s is far too large",
+						  what, text);
 		return range_error(ctx, node, what, range, as_double);
 	}
 	*out = v;
 	return 0;
 }
 
-int yaml_read_point(struct yaml_ctx *ctx, yaml_node_t *node,
-		    const char *what, double out[2])
+int yaml_read_point(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		    double out[2])
 {
 	char item_what[96];
 	double xy[2];
@@ -260,7 +259,8 @@ int yaml_read_text(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
 			return scenario_error_set(ctx->err, ctx->file,
 						  yaml_src(node),
 						  "%s must be one line without "
-						  "control characters", what);
+						  "control characters",
+						  what);
 	memcpy(buf, node->data.scalar.value, n);
 	buf[n] = '\0';
 	return 0;
@@ -326,7 +326,8 @@ static int unknown_key(struct yaml_ctx *ctx, const yaml_node_t *key,
 		}
 		used += (size_t)snprintf(valid + used,
 					 used < sizeof(valid) ?
-					 sizeof(valid) - used : 0,
+						 sizeof(valid) - used :
+						 0,
 					 "%s%s", i ? ", " : "", keys[i]);
 		if (used >= sizeof(valid))
 			used = sizeof(valid);
@@ -362,7 +363,8 @@ int yaml_map_read(struct yaml_ctx *ctx, yaml_node_t *map, const char *what,
 			return scenario_error_set(ctx->err, ctx->file,
 						  yaml_src(key),
 						  "keys in %s must be words, "
-						  "not lists or mappings", what);
+						  "not lists or mappings",
+						  what);
 		for (i = 0; i < key_count; i++)
 			if (!strcmp(scalar_text(key), keys[i]))
 				break;

@@ -43,18 +43,16 @@ int yaml_require(struct yaml_ctx *ctx, const struct yaml_entry *e,
 		 const char *what, const char *key, struct scenario_src where);
 
 /* A plain scalar number inside range (NULL: any finite number). */
-int yaml_read_number(struct yaml_ctx *ctx, yaml_node_t *node,
-		     const char *what, const struct scenario_range *range,
-		     double *out);
+int yaml_read_number(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		     const struct scenario_range *range, double *out);
 
 /* A plain scalar whole number inside range. */
-int yaml_read_integer(struct yaml_ctx *ctx, yaml_node_t *node,
-		      const char *what, const struct scenario_range *range,
-		      long long *out);
+int yaml_read_integer(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		      const struct scenario_range *range, long long *out);
 
 /* A list of exactly two finite numbers, [x, y]. */
-int yaml_read_point(struct yaml_ctx *ctx, yaml_node_t *node,
-		    const char *what, double out[2]);
+int yaml_read_point(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		    double out[2]);
 
 /* A non-empty scalar of at most len - 1 bytes without control
  * characters, copied into buf. */
@@ -66,7 +64,6 @@ int yaml_read_list(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
 		   size_t *count);
 
 /* Item i of the list node (i < the count yaml_read_list() gave). */
-yaml_node_t *yaml_list_item(struct yaml_ctx *ctx, yaml_node_t *list,
-			    size_t i);
+yaml_node_t *yaml_list_item(struct yaml_ctx *ctx, yaml_node_t *list, size_t i);
 
 #endif /* SIL_SCENARIO_YAML_VALUE_H */

@@ -96,8 +96,9 @@ int world_object_friction_init(struct world *w)
 	double weight = sc->object.mass * WORLD_GRAVITY;
 
 	/* a uniformly loaded disc: the friction torque is 2/3 mu m g R */
-	o->spin = yaw_motor(w, o->body, 2.0 / 3.0 * sc->object.friction *
-					weight * sc->object.radius);
+	o->spin = yaw_motor(w, o->body,
+			    2.0 / 3.0 * sc->object.friction * weight *
+				    sc->object.radius);
 	o->friction = dJointCreateLMotor(w->ode, 0);
 	if (!o->spin || !o->friction)
 		return -1;

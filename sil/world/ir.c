@@ -19,9 +19,8 @@ static const double ir_angle_deg[HAL_IR_COUNT] = {
 static const double curve_m[] = {
 	0.0, 0.018, 0.036, 0.0675, 0.1035, 0.153, 0.45
 };
-static const double curve_counts[] = {
-	3983.0, 2645.0, 841.0, 193.0, 60.0, 23.0, WORLD_IR_AMBIENT
-};
+static const double curve_counts[] = { 3983.0, 2645.0, 841.0,           193.0,
+				       60.0,   23.0,   WORLD_IR_AMBIENT };
 
 #define CURVE_POINTS (sizeof(curve_m) / sizeof(curve_m[0]))
 

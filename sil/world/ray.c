@@ -73,9 +73,8 @@ static double cast(struct world *w, const double o[3], const double dir[2],
 		const struct world_near *n = &w->near[i];
 		dContactGeom hit;
 
-		if (n->aabb[0] > x1 || n->aabb[1] < x0 ||
-		    n->aabb[2] > y1 || n->aabb[3] < y0 ||
-		    n->aabb[4] > o[2] || n->aabb[5] < o[2])
+		if (n->aabb[0] > x1 || n->aabb[1] < x0 || n->aabb[2] > y1 ||
+		    n->aabb[3] < y0 || n->aabb[4] > o[2] || n->aabb[5] < o[2])
 			continue;
 		if (!placed) {
 			dGeomRaySetLength(w->ray, length);

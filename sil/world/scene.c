@@ -54,7 +54,8 @@ const struct scene *world_scene(struct world *w)
 		c->radius = KHEPERA_RADIUS_M;
 		c->height = KHEPERA_HEIGHT_M;
 		c->colour = w->robots[i].shell == HAL_SHELL_ORANGE ?
-			    SCENE_ORANGE : SCENE_GREEN;
+				    SCENE_ORANGE :
+				    SCENE_GREEN;
 	}
 	s->time_s = w->time_s;
 	w->scene_fresh = 1;

@@ -9,9 +9,8 @@
 #define WORLD_SONAR_SPREAD_RAD (7.5 * WORLD_PI / 180.0)
 
 /* HAL order (hal.h): left first. */
-static const double sonar_angle_deg[HAL_SONAR_COUNT] = {
-	90.0, 46.0, 0.0, -46.0, -90.0
-};
+static const double sonar_angle_deg[HAL_SONAR_COUNT] = { 90.0, 46.0, 0.0, -46.0,
+							 -90.0 };
 
 double world_sonar_angle(unsigned i)
 {

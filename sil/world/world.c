@@ -10,13 +10,13 @@
 
 #include "world_internal.h"
 
-#define WORLD_MAX_CONTACTS 4        /* per touching pair */
-#define WORLD_BODY_MU 0.3           /* shell on shell, wall or object */
+#define WORLD_MAX_CONTACTS 4 /* per touching pair */
+#define WORLD_BODY_MU 0.3    /* shell on shell, wall or object */
 #define WORLD_FLOOR_THICKNESS_M 0.1
-#define WORLD_QUADTREE_LEAF_M 0.5   /* smallest quadtree block, about */
+#define WORLD_QUADTREE_LEAF_M 0.5 /* smallest quadtree block, about */
 #define WORLD_QUADTREE_MAX_DEPTH 8
 #define WORLD_SOLVER_ITERATIONS 20
-#define WORLD_CONTACT_MAX_VEL 0.1   /* m/s: overlaps are undone gently */
+#define WORLD_CONTACT_MAX_VEL 0.1 /* m/s: overlaps are undone gently */
 #define WORLD_CONTACT_LAYER_M 0.0005
 
 static void set_err(char *err, size_t len, const char *fmt, ...)
@@ -130,8 +130,8 @@ static void add_boundary(struct world *w)
 static void add_wall(struct world *w, const struct scenario_wall *wall)
 {
 	double dx = wall->x1 - wall->x0, dy = wall->y1 - wall->y0;
-	double t = wall->thickness > 0 ? wall->thickness
-				       : w->sc->arena.wall_thickness;
+	double t = wall->thickness > 0 ? wall->thickness :
+					 w->sc->arena.wall_thickness;
 	double h = wall->height > 0 ? wall->height : w->sc->arena.wall_height;
 	struct scene_box box;
 
@@ -164,8 +164,8 @@ static dSpaceID make_space(const struct scenario *sc)
 {
 	double margin = sc->arena.wall_thickness + 0.5;
 	double side = fmax(sc->arena.width, sc->arena.height) + 2 * margin;
-	dVector3 centre = { 0.5 * sc->arena.width, 0.5 * sc->arena.height,
-			    0.0, 0.0 };
+	dVector3 centre = { 0.5 * sc->arena.width, 0.5 * sc->arena.height, 0.0,
+			    0.0 };
 	dVector3 extents = { 0.5 * sc->arena.width + margin,
 			     0.5 * sc->arena.height + margin, 10.0, 0.0 };
 	int depth = 0;
@@ -185,7 +185,8 @@ static void add_floor_and_home(struct world *w)
 			      sc->arena.height + 2 * t + 1.0,
 			      WORLD_FLOOR_THICKNESS_M);
 	dGeomSetPosition(w->floor, 0.5 * sc->arena.width,
-			 0.5 * sc->arena.height, -0.5 * WORLD_FLOOR_THICKNESS_M);
+			 0.5 * sc->arena.height,
+			 -0.5 * WORLD_FLOOR_THICKNESS_M);
 	set_bits(w->floor, WORLD_CAT_FLOOR, 0);
 
 	w->home = dCreateCylinder(w->space, sc->home.radius, sc->home.height);
@@ -424,7 +425,8 @@ static void contact_near(void *data, dGeomID a, dGeomID b)
 		c.fdir1[0] = -c.geom.normal[1];
 		c.fdir1[1] = c.geom.normal[0];
 		c.fdir1[2] = 0.0;
-		c.surface.mode = dContactApprox1_1 | dContactFDir1 | dContactMu2;
+		c.surface.mode = dContactApprox1_1 | dContactFDir1 |
+				 dContactMu2;
 		c.surface.mu = WORLD_BODY_MU;
 		c.surface.mu2 = 0.0;
 		j = dJointCreateContact(w->ode, w->contacts, &c);

@@ -22,16 +22,16 @@ struct world;
  * height are KHEPERA_RADIUS_M and KHEPERA_HEIGHT_M in scenario.h. */
 #define WORLD_KHEPERA_MASS_KG 0.69
 #define WORLD_KHEPERA_WHEEL_RADIUS_M 0.021
-#define WORLD_KHEPERA_AXLE_M 0.0889      /* between the wheels' contacts */
-#define WORLD_KHEPERA_TOP_SPEED_MPS 0.3  /* a wheel at HAL_WHEEL_PWM_MAX */
-#define WORLD_KHEPERA_TRACTION_MU 0.75   /* tyres on the floor */
+#define WORLD_KHEPERA_AXLE_M 0.0889     /* between the wheels' contacts */
+#define WORLD_KHEPERA_TOP_SPEED_MPS 0.3 /* a wheel at HAL_WHEEL_PWM_MAX */
+#define WORLD_KHEPERA_TRACTION_MU 0.75  /* tyres on the floor */
 #define WORLD_IR_HEIGHT_M 0.027
 #define WORLD_IR_RANGE_M 0.5
-#define WORLD_IR_AMBIENT 7               /* counts with nothing in range */
+#define WORLD_IR_AMBIENT 7 /* counts with nothing in range */
 #define WORLD_SONAR_HEIGHT_M 0.05
-#define WORLD_SONAR_MIN_M 0.2            /* closer reads as this */
-#define WORLD_SONAR_MAX_M 4.0            /* farther is HAL_SONAR_NO_ECHO */
-#define WORLD_HOME_TOUCH_M 0.005         /* slack of world_object_at_home */
+#define WORLD_SONAR_MIN_M 0.2    /* closer reads as this */
+#define WORLD_SONAR_MAX_M 4.0    /* farther is HAL_SONAR_NO_ECHO */
+#define WORLD_HOME_TOUCH_M 0.005 /* slack of world_object_at_home */
 #define WORLD_GRAVITY 9.81
 
 /* Deterministic noise source, one per robot: same seed, same numbers. */

@@ -14,7 +14,7 @@
 
 #include "world/world.h"
 
-#define BENCH_DENSITY 0.375    /* robots per m^2 (the thesis's experiments) */
+#define BENCH_DENSITY 0.375 /* robots per m^2 (the thesis's experiments) */
 #define BENCH_WARMUP_STEPS 100
 #define BENCH_COMMAND_EVERY 50 /* steps between new wheel commands */
 #define BENCH_READ_ROUNDS 5

@@ -24,8 +24,8 @@ enum world_category {
 	WORLD_CAT_RAY = 1u << 5
 };
 
-#define WORLD_CAT_SOLID (WORLD_CAT_STATIC | WORLD_CAT_HOME | \
-			 WORLD_CAT_OBJECT | WORLD_CAT_ROBOT)
+#define WORLD_CAT_SOLID \
+	(WORLD_CAT_STATIC | WORLD_CAT_HOME | WORLD_CAT_OBJECT | WORLD_CAT_ROBOT)
 
 /* One Khepera III: a planar cylinder driven by force-limited motors. */
 struct world_robot {
@@ -69,7 +69,7 @@ struct world {
 	double time_s;
 
 	dGeomID floor;
-	dGeomID *solids; /* boundary walls, then walls, then blocks */
+	dGeomID *solids;         /* boundary walls, then walls, then blocks */
 	struct scene_box *boxes; /* the same, for the scene */
 	size_t solid_count;
 	dGeomID home;

@@ -26,8 +26,8 @@ void fake_hal_clear_blobs(struct hal *h)
 	memset(h->frame.blobs, 0, sizeof(h->frame.blobs));
 }
 
-void fake_hal_add_blob(struct hal *h, enum hal_colour colour,
-		       uint16_t first_px, uint16_t last_px)
+void fake_hal_add_blob(struct hal *h, enum hal_colour colour, uint16_t first_px,
+		       uint16_t last_px)
 {
 	struct hal_blob *b;
 

@@ -26,14 +26,13 @@ struct hal {
 void fake_hal_init(struct hal *h);
 
 /* Blob helpers: put a blob of colour covering [first, last] in the frame. */
-void fake_hal_add_blob(struct hal *h, enum hal_colour colour,
-		       uint16_t first_px, uint16_t last_px);
+void fake_hal_add_blob(struct hal *h, enum hal_colour colour, uint16_t first_px,
+		       uint16_t last_px);
 void fake_hal_clear_blobs(struct hal *h);
 
 /* A blob centred at bearing_rad (left positive) with the angular width the
  * given diameter has at distance_m. */
 void fake_hal_add_target(struct hal *h, enum hal_colour colour,
-			 float bearing_rad, float diameter_m,
-			 float distance_m);
+			 float bearing_rad, float diameter_m, float distance_m);
 
 #endif /* FAKE_HAL_H */

@@ -75,8 +75,9 @@ void rig_expect_transition(const struct fsm_table *t,
 	if (rec->last_transition != (int16_t)i ||
 	    rec->state != t->transitions[i].to)
 		fail_msg("%s: expected %s --%s--> %s, but the robot is in %s "
-			 "(last transition %d)", t->name,
-			 fsm_state_name(t, from), fsm_event_name(t, event),
+			 "(last transition %d)",
+			 t->name, fsm_state_name(t, from),
+			 fsm_event_name(t, event),
 			 fsm_state_name(t, t->transitions[i].to),
 			 fsm_state_name(t, rec->state), rec->last_transition);
 	covered[i] = 1;

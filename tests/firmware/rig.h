@@ -33,9 +33,7 @@ void rig_run_until_transition(struct rig *r, const struct fsm_record *rec,
 
 /* Sensing shortcuts. */
 void rig_touch_front(struct rig *r); /* both front IR at contact */
-#define RIG_SMALL_OBJECT_M 3.0f  /* object this far: small blob */
-
-
+#define RIG_SMALL_OBJECT_M 3.0f      /* object this far: small blob */
 
 /*
  * Assert that the last step took the table's transition (from, event):

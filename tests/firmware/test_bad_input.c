@@ -160,10 +160,12 @@ static void nan_bearing_drives_straight(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test_setup(adc_beyond_12_bits_reads_as_contact, setup),
+		cmocka_unit_test_setup(adc_beyond_12_bits_reads_as_contact,
+				       setup),
 		cmocka_unit_test_setup(zero_width_frame_sees_nothing, setup),
 		cmocka_unit_test_setup(nan_field_of_view_sees_nothing, setup),
-		cmocka_unit_test_setup(blob_count_beyond_array_is_bounded, setup),
+		cmocka_unit_test_setup(blob_count_beyond_array_is_bounded,
+				       setup),
 		cmocka_unit_test_setup(nan_time_stands_still, setup),
 		cmocka_unit_test_setup(time_going_backwards_stands_still, setup),
 		cmocka_unit_test_setup(failed_read_stops_the_wheels, setup),

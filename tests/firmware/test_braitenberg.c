@@ -138,7 +138,8 @@ static void corridor_correction_steers_to_the_middle(void **state)
 	percept_update(&pc, &p, ir, near_left, NULL, 0.0);
 	/* Left wall nearer: veer right (negative), within the limit. */
 	assert_true(motion_corridor_correction(&p, &pc) < -0.1f);
-	assert_true(motion_corridor_correction(&p, &pc) >= -p.corridor_centre_rad);
+	assert_true(motion_corridor_correction(&p, &pc) >=
+		    -p.corridor_centre_rad);
 	percept_update(&pc, &p, ir, centred, NULL, 0.0);
 	assert_true(motion_corridor_correction(&p, &pc) == 0.0f);
 	/* One side open: not a corridor. */
@@ -219,7 +220,8 @@ static void something_behind_slows_down(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test_setup(open_space_goes_straight_at_cruise, setup),
+		cmocka_unit_test_setup(open_space_goes_straight_at_cruise,
+				       setup),
 		cmocka_unit_test_setup(wall_on_the_left_turns_right, setup),
 		cmocka_unit_test_setup(wall_on_the_right_turns_left, setup),
 		cmocka_unit_test_setup(obstacle_front_left_turns_right, setup),

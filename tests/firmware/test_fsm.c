@@ -11,9 +11,8 @@
 
 #include "fw.h"
 
-static const struct fsm_table *const tables[] = {
-	&mode_table, &obp_table, &guide_table
-};
+static const struct fsm_table *const tables[] = { &mode_table, &obp_table,
+						  &guide_table };
 
 static void dispatch_follows_the_table(void **state)
 {
@@ -22,8 +21,8 @@ static void dispatch_follows_the_table(void **state)
 	(void)state;
 	fsm_reset(&rec, OBP_SEARCH_OBJECT, 1.0);
 	assert_int_equal(rec.last_transition, FSM_NO_TRANSITION);
-	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_OBJECT_SEEN,
-				      2.5), 0);
+	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_OBJECT_SEEN, 2.5),
+			 0);
 	assert_int_equal(rec.state, OBP_APPROACH_OBJECT);
 	assert_true(rec.entered_s == 2.5);
 	assert_int_equal(rec.transition_count, 1);
@@ -83,8 +82,9 @@ static void tables_are_well_formed(void **state)
 			assert_true(a->to < tb->state_count);
 			assert_true(a->event < tb->event_count);
 			for (j = i + 1; j < tb->transition_count; j++)
-				assert_false(a->from == tb->transitions[j].from &&
-					     a->event == tb->transitions[j].event);
+				assert_false(
+					a->from == tb->transitions[j].from &&
+					a->event == tb->transitions[j].event);
 		}
 	}
 }

@@ -43,8 +43,8 @@ static void object_cut_by_robots_counts_whole(void **state)
 	assert_int_equal(pc.object.first_px, 10);
 	assert_int_equal(pc.object.last_px, 100);
 	assert_true(fabsf(pc.object.width_frac - 91.0f / 128.0f) < 1e-6f);
-	assert_true(pc.object_reached == (pc.object.width_frac >=
-					  p.object_reached_frac));
+	assert_true(pc.object_reached ==
+		    (pc.object.width_frac >= p.object_reached_frac));
 	/* The span's centre (55) is left of the image's (63.5): positive. */
 	assert_true(pc.object.bearing_rad > 0.0f);
 }

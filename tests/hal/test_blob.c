@@ -50,18 +50,27 @@ static void segment(void)
 static void classifies_the_four_colours(void **state)
 {
 	(void)state;
-	assert_int_equal(blob_classify_rgb(&params, 220, 30, 30), HAL_COLOUR_RED);
-	assert_int_equal(blob_classify_rgb(&params, 30, 40, 220), HAL_COLOUR_BLUE);
-	assert_int_equal(blob_classify_rgb(&params, 30, 200, 40), HAL_COLOUR_GREEN);
-	assert_int_equal(blob_classify_rgb(&params, 240, 140, 20), HAL_COLOUR_ORANGE);
+	assert_int_equal(blob_classify_rgb(&params, 220, 30, 30),
+			 HAL_COLOUR_RED);
+	assert_int_equal(blob_classify_rgb(&params, 30, 40, 220),
+			 HAL_COLOUR_BLUE);
+	assert_int_equal(blob_classify_rgb(&params, 30, 200, 40),
+			 HAL_COLOUR_GREEN);
+	assert_int_equal(blob_classify_rgb(&params, 240, 140, 20),
+			 HAL_COLOUR_ORANGE);
 	/* Grey, black, white and dark colours are background. */
-	assert_int_equal(blob_classify_rgb(&params, 128, 128, 128), HAL_COLOUR_COUNT);
+	assert_int_equal(blob_classify_rgb(&params, 128, 128, 128),
+			 HAL_COLOUR_COUNT);
 	assert_int_equal(blob_classify_rgb(&params, 0, 0, 0), HAL_COLOUR_COUNT);
-	assert_int_equal(blob_classify_rgb(&params, 255, 255, 255), HAL_COLOUR_COUNT);
-	assert_int_equal(blob_classify_rgb(&params, 40, 0, 0), HAL_COLOUR_COUNT);
+	assert_int_equal(blob_classify_rgb(&params, 255, 255, 255),
+			 HAL_COLOUR_COUNT);
+	assert_int_equal(blob_classify_rgb(&params, 40, 0, 0),
+			 HAL_COLOUR_COUNT);
 	/* Magenta-ish red (hue > 330) is still red; yellow is nothing. */
-	assert_int_equal(blob_classify_rgb(&params, 230, 20, 60), HAL_COLOUR_RED);
-	assert_int_equal(blob_classify_rgb(&params, 230, 230, 20), HAL_COLOUR_COUNT);
+	assert_int_equal(blob_classify_rgb(&params, 230, 20, 60),
+			 HAL_COLOUR_RED);
+	assert_int_equal(blob_classify_rgb(&params, 230, 230, 20),
+			 HAL_COLOUR_COUNT);
 }
 
 static void one_blob_per_colour_with_span_and_centroid(void **state)
@@ -151,7 +160,8 @@ static void keeps_the_widest_blobs_in_order(void **state)
 	for (i = 0; i < 10; i++)
 		paint(i * 6, i * 6 + 1 + (i % 4 == 3 ? 2 : 0), green);
 	segment();
-	assert_int_equal(frame.blob_count[HAL_COLOUR_GREEN], HAL_CAMERA_MAX_BLOBS);
+	assert_int_equal(frame.blob_count[HAL_COLOUR_GREEN],
+			 HAL_CAMERA_MAX_BLOBS);
 	for (i = 1; i < HAL_CAMERA_MAX_BLOBS; i++)
 		assert_true(frame.blobs[HAL_COLOUR_GREEN][i].first_px >
 			    frame.blobs[HAL_COLOUR_GREEN][i - 1].first_px);
@@ -201,7 +211,8 @@ int main(void)
 		cmocka_unit_test_setup(single_pixel_noise_is_ignored, setup),
 		cmocka_unit_test_setup(one_pixel_gap_does_not_split_a_blob,
 				       setup),
-		cmocka_unit_test_setup(robot_in_front_of_object_splits_it, setup),
+		cmocka_unit_test_setup(robot_in_front_of_object_splits_it,
+				       setup),
 		cmocka_unit_test_setup(keeps_the_widest_blobs_in_order, setup),
 		cmocka_unit_test_setup(empty_frame_has_no_blobs, setup),
 		cmocka_unit_test_setup(bad_arguments_are_refused, setup),

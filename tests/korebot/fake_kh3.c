@@ -39,8 +39,8 @@ void fake_kh3_reply(struct fake_kh3 *f, char letter, uint8_t size,
 	set_reply(&f->reply[(unsigned char)letter & 0x7f], size, body, len);
 }
 
-void fake_kh3_ir(struct fake_kh3 *f, char letter,
-		 const uint16_t value[11], uint32_t stamp)
+void fake_kh3_ir(struct fake_kh3 *f, char letter, const uint16_t value[11],
+		 uint32_t stamp)
 {
 	uint8_t b[27];
 	unsigned i;
@@ -113,8 +113,8 @@ static void log_xfer(struct fake_kh3 *f, uint8_t addr, const uint8_t *tx,
 	x->failed = failed;
 	memset(x->tx, 0, sizeof(x->tx));
 	if (tx_len)
-		memcpy(x->tx, tx, tx_len > FAKE_BYTES_MAX ? FAKE_BYTES_MAX :
-		       tx_len);
+		memcpy(x->tx, tx,
+		       tx_len > FAKE_BYTES_MAX ? FAKE_BYTES_MAX : tx_len);
 }
 
 /* A command frame arrived: queue its reply ({0} for nonsense). */
@@ -128,8 +128,8 @@ static void dspic_command(struct fake_kh3 *f, const uint8_t *tx, size_t len)
 	if (len < 2 || tx[0] != len)
 		return;
 	if (tx[1] == 'G')
-		r = (len == 3 && tx[2] >= 1 && tx[2] <= 5) ?
-		    &f->sonar[tx[2]] : NULL;
+		r = (len == 3 && tx[2] >= 1 && tx[2] <= 5) ? &f->sonar[tx[2]] :
+							     NULL;
 	else
 		r = &f->reply[tx[1] & 0x7f];
 	if (!r || !r->set)
@@ -147,15 +147,15 @@ static void dspic_read(struct fake_kh3 *f, uint8_t *rx, size_t len)
 		rx[i] = f->out_pos < f->out_len ? f->out[f->out_pos] : 0;
 }
 
-static int transfer(void *ctx, uint8_t addr, const uint8_t *tx,
-		    size_t tx_len, uint8_t *rx, size_t rx_len)
+static int transfer(void *ctx, uint8_t addr, const uint8_t *tx, size_t tx_len,
+		    uint8_t *rx, size_t rx_len)
 {
 	struct fake_kh3 *f = ctx;
 	long n = f->transfers++;
 	int fail = (f->fail_from >= 0 && n >= f->fail_from &&
 		    n < f->fail_from + f->fail_count) ||
 		   f->fail_addr == addr;
-	uint8_t (*regs)[256];
+	uint8_t(*regs)[256];
 
 	log_xfer(f, addr, tx, tx_len, rx_len, fail);
 	if (fail)

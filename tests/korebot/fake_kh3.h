@@ -69,8 +69,8 @@ void fake_kh3_reply(struct fake_kh3 *f, char letter, uint8_t size,
 		    const uint8_t *body, size_t len);
 
 /* A well-formed 'n'/'o' reply with the 11 values and time stamp. */
-void fake_kh3_ir(struct fake_kh3 *f, char letter,
-		 const uint16_t value[11], uint32_t stamp);
+void fake_kh3_ir(struct fake_kh3 *f, char letter, const uint16_t value[11],
+		 uint32_t stamp);
 
 /* A well-formed 'g' reply for sensor 1..5: echoes echoes, the first at
  * first_cm, the others 50 cm further each. */

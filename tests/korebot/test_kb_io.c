@@ -35,8 +35,8 @@ static void i2c_on_a_file_that_is_no_bus(void **state)
 	kb_i2c_dev_close(&dev);
 	assert_int_equal(kb_i2c_dev_transfer(&dev, 0x29, tx, 2, NULL, 0), -1);
 
-	assert_int_equal(kb_i2c_dev_open(&dev, KOREBOT_TEST_TMP "/no/bus",
-					 &bus), -1);
+	assert_int_equal(kb_i2c_dev_open(&dev, KOREBOT_TEST_TMP "/no/bus", &bus),
+			 -1);
 	assert_int_equal(dev.fd, -1);
 }
 
@@ -88,8 +88,8 @@ static void robot_that_is_no_robot(void **state)
 	char err[160];
 
 	(void)state;
-	assert_null(korebot_hal_open(&cfg, "/dev/null", NULL, err,
-				     sizeof(err)));
+	assert_null(
+		korebot_hal_open(&cfg, "/dev/null", NULL, err, sizeof(err)));
 	assert_non_null(strstr(err, "dsPIC"));
 	assert_null(korebot_hal_open(&cfg, KOREBOT_TEST_TMP "/no/bus", NULL,
 				     err, sizeof(err)));

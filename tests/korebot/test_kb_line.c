@@ -47,10 +47,10 @@ static void rgb24_band_is_column_mean(void **state)
 	(void)state;
 	memset(data, 0xee, sizeof(data));
 	for (x = 0; x < 4; x++) {
-		data[0 * 16 + 3 * x] = 10;      /* row 0 */
-		data[1 * 16 + 3 * x] = 20;      /* row 1 */
+		data[0 * 16 + 3 * x] = 10; /* row 0 */
+		data[1 * 16 + 3 * x] = 20; /* row 1 */
 		data[1 * 16 + 3 * x + 1] = (uint8_t)x;
-		data[2 * 16 + 3 * x] = 31;      /* row 2 */
+		data[2 * 16 + 3 * x] = 31; /* row 2 */
 		data[2 * 16 + 3 * x + 1] = (uint8_t)(x + 1);
 		data[2 * 16 + 3 * x + 2] = 200;
 		data[1 * 16 + 3 * x + 2] = 100;
@@ -63,7 +63,7 @@ static void rgb24_band_is_column_mean(void **state)
 	assert_int_equal(kb_band_to_line(&f, 1, 2, line, sizeof(line)), 0);
 	/* (20 + 31) / 2 = 25.5 -> 26 */
 	assert_int_equal(line[0], 26);
-	assert_int_equal(line[1], 1);  /* (0 + 1) / 2 rounds up */
+	assert_int_equal(line[1], 1); /* (0 + 1) / 2 rounds up */
 	assert_int_equal(line[2], 150);
 	assert_int_equal(line[3 * 3 + 1], 4); /* (3 + 4) / 2 -> 4 */
 	/* a single row is copied as it is */

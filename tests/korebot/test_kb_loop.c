@@ -30,9 +30,9 @@ struct fix {
 	int64_t now_ns;
 	int64_t deadline_ns[MAX_SLEEPS];
 	int sleeps;
-	int eintr_sleeps;  /* this many sleeps fail with EINTR first */
-	int fail_sleep;    /* sleeps fail with EIO */
-	int fail_now_at;   /* the now() call of this number fails; -1 never */
+	int eintr_sleeps; /* this many sleeps fail with EINTR first */
+	int fail_sleep;   /* sleeps fail with EIO */
+	int fail_now_at;  /* the now() call of this number fails; -1 never */
 	int now_calls;
 
 	/* the step */
@@ -40,9 +40,9 @@ struct fix {
 	int64_t step_cost_ns;
 	int64_t slow_step_ns; /* extra cost of step number slow_step */
 	int slow_step;
-	const char *faults;   /* per step: 'f' fault, else fine */
-	int stop_at_step;     /* set stop during this step; 0 never */
-	int drive;            /* the step commands the wheels */
+	const char *faults; /* per step: 'f' fault, else fine */
+	int stop_at_step;   /* set stop during this step; 0 never */
+	int drive;          /* the step commands the wheels */
 };
 
 static int fake_now(void *ctx, struct timespec *ts)
@@ -168,8 +168,7 @@ static void deadlines_are_absolute(void **state)
 
 	x->step_cost_ns = 13000000; /* 13 ms of work per step */
 	x->drive = 1;
-	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop),
-			 KB_LOOP_DONE);
+	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop), KB_LOOP_DONE);
 	assert_int_equal(x->steps, 4);
 	assert_int_equal(x->sleeps, 4);
 	/* 10.05, 10.10, ...: the work does not push the schedule back */
@@ -188,8 +187,7 @@ static void overrun_restarts_the_schedule(void **state)
 
 	x->slow_step = 2;
 	x->slow_step_ns = 200000000; /* step 2 takes 0.2 s */
-	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop),
-			 KB_LOOP_DONE);
+	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop), KB_LOOP_DONE);
 	assert_true(x->deadline_ns[0] == t0 + 50000000);
 	/* step 2 ended at t0 + 0.25 s: no catch-up burst at 0.10, 0.15 */
 	assert_true(x->deadline_ns[1] == t0 + 250000000);
@@ -250,8 +248,7 @@ static void interrupted_sleep_resumes_or_stops(void **state)
 
 	/* an EINTR without a stop request: sleep again, same deadline */
 	x->eintr_sleeps = 1;
-	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop),
-			 KB_LOOP_DONE);
+	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop), KB_LOOP_DONE);
 	assert_int_equal(x->sleeps, 3);
 	assert_true(x->deadline_ns[0] == x->deadline_ns[1]);
 
@@ -302,8 +299,7 @@ static void bad_arguments_run_nothing(void **state)
 
 	assert_int_equal(kb_loop_run(NULL, &c, &ops, &x->stop),
 			 KB_LOOP_BAD_ARGS);
-	assert_int_equal(kb_loop_run(x->hal, &c, &ops, NULL),
-			 KB_LOOP_BAD_ARGS);
+	assert_int_equal(kb_loop_run(x->hal, &c, &ops, NULL), KB_LOOP_BAD_ARGS);
 	c.tick_s = 0.0;
 	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop),
 			 KB_LOOP_BAD_ARGS);
@@ -325,8 +321,7 @@ static void real_clock_runs(void **state)
 	struct kb_loop_config c = config(0.001, 3, 2);
 	struct kb_loop_ops ops = kb_loop_ops_monotonic(fake_step, x);
 
-	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop),
-			 KB_LOOP_DONE);
+	assert_int_equal(kb_loop_run(x->hal, &c, &ops, &x->stop), KB_LOOP_DONE);
 	assert_int_equal(x->steps, 2);
 }
 

@@ -198,8 +198,7 @@ static void unknown_command_answers_nothing(void **state)
 	uint8_t frame[2] = { 2, 'Q' }, reply[1];
 
 	/* the double answers size 0 to what it does not know */
-	assert_int_equal(kh3_exchange(&x->bus, frame, 2, reply, 1),
-			 HAL_ERR_IO);
+	assert_int_equal(kh3_exchange(&x->bus, frame, 2, reply, 1), HAL_ERR_IO);
 }
 
 static void too_many_echoes_is_garbled(void **state)

@@ -52,7 +52,8 @@ static void write32_msb_first_address_repeated(void **state)
 	struct fake_kh3_bus *x = *state;
 
 	assert_int_equal(kmot_write32(&x->bus, 0x29, KMOT_REG_SETPOINT,
-				      0x11223344u), HAL_OK);
+				      0x11223344u),
+			 HAL_OK);
 	assert_int_equal(x->fake.log_len, 4);
 	assert_write(&x->fake, 0, 0x29, 0x32, 0x11);
 	assert_write(&x->fake, 1, 0x29, 0x31, 0x22);
@@ -126,8 +127,8 @@ static void init_puts_speed_regulation_at_zero(void **state)
 	assert_int_equal(fake_kh3_reg(&x->fake, 0x29, KMOT_REG_KI_SPEED), 10);
 	assert_int_equal(fake_kh3_reg(&x->fake, 0x29, KMOT_REG_CONTROL_TYPE),
 			 KMOT_CONTROL_SPEED);
-	assert_int_equal(fake_kh3_reg(&x->fake, 0x29,
-				      KMOT_REG_SETPOINT_SOURCE), 0);
+	assert_int_equal(fake_kh3_reg(&x->fake, 0x29, KMOT_REG_SETPOINT_SOURCE),
+			 0);
 	assert_int_equal(fake_kh3_setpoint(&x->fake, 0x29), 0);
 	assert_int_equal(fake_kh3_count(&x->fake, 0, 0x2a), 0);
 

@@ -58,8 +58,8 @@ static int cam_grab(void *ctx, uint8_t *rgb)
 	return rc;
 }
 
-static void paint(struct fake_cam *c, int first, int last, uint8_t r,
-		  uint8_t g, uint8_t b)
+static void paint(struct fake_cam *c, int first, int last, uint8_t r, uint8_t g,
+		  uint8_t b)
 {
 	int x;
 
@@ -160,9 +160,11 @@ static void create_brings_the_robot_up(void **state)
 	assert_int_equal(fake_kh3_reg(&x->fake, 0x2a, KMOT_REG_MODE),
 			 KMOT_MODE_NORMAL);
 	assert_int_equal(fake_kh3_reg(&x->fake, 0x29, KMOT_REG_SW_OPTIONS) &
-			 KMOT_SW_INVERT_DIRECTION, KMOT_SW_INVERT_DIRECTION);
+				 KMOT_SW_INVERT_DIRECTION,
+			 KMOT_SW_INVERT_DIRECTION);
 	assert_int_equal(fake_kh3_reg(&x->fake, 0x2a, KMOT_REG_SW_OPTIONS) &
-			 KMOT_SW_INVERT_DIRECTION, 0);
+				 KMOT_SW_INVERT_DIRECTION,
+			 0);
 	assert_wheels_stopped(x);
 	korebot_hal_get_stats(x->hal, &st);
 	assert_int_equal(st.dspic_version, 3);
@@ -191,12 +193,12 @@ static void create_fails_without_dspic_or_motors(void **state)
 
 	x->fake.fail_addr = -1;
 	bad.tick_s = 0.0;
-	assert_null(korebot_hal_create(&bad, &x->bus, NULL, &x->kclock,
-				       x->err, sizeof(x->err)));
+	assert_null(korebot_hal_create(&bad, &x->bus, NULL, &x->kclock, x->err,
+				       sizeof(x->err)));
 	bad = x->cfg;
 	bad.sonar_mask = 0x20;
-	assert_null(korebot_hal_create(&bad, &x->bus, NULL, &x->kclock,
-				       x->err, sizeof(x->err)));
+	assert_null(korebot_hal_create(&bad, &x->bus, NULL, &x->kclock, x->err,
+				       sizeof(x->err)));
 }
 
 static void ir_maps_the_nine_and_clamps(void **state)
@@ -315,8 +317,8 @@ static void only_fired_sonars_are_read(void **state)
 	const uint8_t g3[3] = { 0x03, 'G', 3 };
 
 	x->cfg.sonar_mask = 0x04; /* the front one only */
-	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock,
-				    x->err, sizeof(x->err));
+	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock, x->err,
+				    sizeof(x->err));
 	assert_non_null(x->hal);
 	assert_memory_equal(x->fake.log[3].tx, c, 5);
 	fake_kh3_sonar(&x->fake, 3, 1, 60);
@@ -423,8 +425,8 @@ static void no_camera_gives_empty_frames(void **state)
 	struct fix *x = *state;
 	struct hal_camera_frame f;
 
-	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock,
-				    x->err, sizeof(x->err));
+	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock, x->err,
+				    sizeof(x->err));
 	assert_non_null(x->hal);
 	x->clock.t += 100.0;
 	memset(&f, 0x5a, sizeof(f));
@@ -485,8 +487,7 @@ static void shell_leds_change_only_on_change(void **state)
 	assert_int_equal(hal_shell_set(x->hal, HAL_SHELL_GREEN), HAL_ERR_IO);
 	assert_int_equal(hal_shell_set(x->hal, HAL_SHELL_GREEN), HAL_OK);
 	assert_int_equal(x->fake.log_len, 13 + 6);
-	assert_int_equal(hal_shell_set(x->hal, (enum hal_shell)7),
-			 HAL_ERR_ARG);
+	assert_int_equal(hal_shell_set(x->hal, (enum hal_shell)7), HAL_ERR_ARG);
 }
 
 static void read_file(const char *path, char *buf, size_t len)
@@ -519,8 +520,8 @@ static void shell_light_files_follow_the_colour(void **state)
 	touch(orange);
 	x->cfg.shell_green_path = green;
 	x->cfg.shell_orange_path = orange;
-	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock,
-				    x->err, sizeof(x->err));
+	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock, x->err,
+				    sizeof(x->err));
 	assert_non_null(x->hal);
 	assert_int_equal(hal_shell_set(x->hal, HAL_SHELL_ORANGE), HAL_OK);
 	read_file(orange, buf, sizeof(buf));
@@ -536,8 +537,8 @@ static void shell_light_files_follow_the_colour(void **state)
 	/* a light that cannot be switched is an I/O error */
 	korebot_hal_destroy(x->hal);
 	x->cfg.shell_orange_path = KOREBOT_TEST_TMP "/no/such/file";
-	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock,
-				    x->err, sizeof(x->err));
+	x->hal = korebot_hal_create(&x->cfg, &x->bus, NULL, &x->kclock, x->err,
+				    sizeof(x->err));
 	assert_non_null(x->hal);
 	assert_int_equal(hal_shell_set(x->hal, HAL_SHELL_GREEN), HAL_ERR_IO);
 }

@@ -45,8 +45,8 @@ static void make_frames(struct published out[3])
 		for (i = 0; i < HAL_IR_COUNT; i++)
 			s->ir[i] = (uint16_t)(100 * k + i);
 		for (i = 0; i < HAL_SONAR_COUNT; i++)
-			s->sonar_cm[i] = (int16_t)(k == 1 ? HAL_SONAR_NO_ECHO
-							  : 30 + i);
+			s->sonar_cm[i] =
+				(int16_t)(k == 1 ? HAL_SONAR_NO_ECHO : 30 + i);
 		s->fov_rad = 0.9f;
 	}
 	out[0].robot = 0;
@@ -85,7 +85,8 @@ static void check_event(const lcm_eventlog_event_t *ev,
 
 	memset(&msg, 0, sizeof(msg));
 	assert_int_equal(khepera_sensors_t_decode(ev->data, 0, ev->datalen,
-						  &msg), ev->datalen);
+						  &msg),
+			 ev->datalen);
 	assert_int_equal(msg.utime, p->utime);
 	assert_int_equal(msg.robot, (int32_t)p->robot);
 	for (i = 0; i < HAL_IR_COUNT; i++)
@@ -128,7 +129,8 @@ static void test_log_round_trip(void **state)
 	for (k = 0; k < 3; k++) {
 		sensor_bus_set_time(bus, frames[k].time_s);
 		assert_int_equal(sensor_bus_publish(bus, frames[k].robot,
-						    &frames[k].s), 0);
+						    &frames[k].s),
+				 0);
 		/* A refused frame never reaches the log. */
 		bad = frames[k].s;
 		bad.ir[0] = HAL_IR_MAX + 1;

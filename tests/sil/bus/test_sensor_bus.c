@@ -25,15 +25,14 @@ struct span {
 
 /* A grey line with one span of each colour the cameras know. */
 static const struct span spans[] = {
-	{ 4, 11, 220, 20, 20 },   /* red: Home */
-	{ 16, 29, 20, 30, 220 },  /* blue: the object */
-	{ 36, 39, 30, 200, 40 },  /* green: a robot */
-	{ 50, 55, 255, 140, 0 },  /* orange: a guide */
+	{ 4, 11, 220, 20, 20 },  /* red: Home */
+	{ 16, 29, 20, 30, 220 }, /* blue: the object */
+	{ 36, 39, 30, 200, 40 }, /* green: a robot */
+	{ 50, 55, 255, 140, 0 }, /* orange: a guide */
 };
 
-static const int span_colour[] = {
-	HAL_COLOUR_RED, HAL_COLOUR_BLUE, HAL_COLOUR_GREEN, HAL_COLOUR_ORANGE
-};
+static const int span_colour[] = { HAL_COLOUR_RED, HAL_COLOUR_BLUE,
+				   HAL_COLOUR_GREEN, HAL_COLOUR_ORANGE };
 
 static void paint(uint8_t rgb[3 * WIDTH_PX])
 {

@@ -26,8 +26,7 @@ struct recorder {
 	enum hal_shell shell[MAX_CALLS];
 };
 
-static void record_wheels(void *ctx, size_t robot, int16_t left,
-			  int16_t right)
+static void record_wheels(void *ctx, size_t robot, int16_t left, int16_t right)
 {
 	struct recorder *rec = ctx;
 
@@ -74,7 +73,8 @@ static void test_wheels_are_clamped_and_forwarded(void **state)
 	assert_int_equal(hal_wheels_set(sensor_bus_hal(bus, 0), 1500, -2000),
 			 HAL_OK);
 	assert_int_equal(hal_wheels_set(sensor_bus_hal(bus, 1), INT16_MIN,
-					INT16_MAX), HAL_OK);
+					INT16_MAX),
+			 HAL_OK);
 	assert_int_equal(hal_wheels_set(sensor_bus_hal(bus, 1),
 					HAL_WHEEL_PWM_MAX, -HAL_WHEEL_PWM_MAX),
 			 HAL_OK);
@@ -101,13 +101,14 @@ static void test_shell_is_forwarded(void **state)
 	struct sensor_bus *bus = open_bus(2, &rec, 0.05);
 
 	(void)state;
-	assert_int_equal(hal_shell_set(sensor_bus_hal(bus, 1),
-				       HAL_SHELL_ORANGE), HAL_OK);
-	assert_int_equal(hal_shell_set(sensor_bus_hal(bus, 0),
-				       HAL_SHELL_GREEN), HAL_OK);
+	assert_int_equal(hal_shell_set(sensor_bus_hal(bus, 1), HAL_SHELL_ORANGE),
+			 HAL_OK);
+	assert_int_equal(hal_shell_set(sensor_bus_hal(bus, 0), HAL_SHELL_GREEN),
+			 HAL_OK);
 	/* Not a colour the LED has: refused, nothing forwarded. */
 	assert_int_equal(hal_shell_set(sensor_bus_hal(bus, 0),
-				       (enum hal_shell)7), HAL_ERR_ARG);
+				       (enum hal_shell)7),
+			 HAL_ERR_ARG);
 
 	assert_int_equal(rec.shell_calls, 2);
 	assert_int_equal(rec.shell_robot[0], 1);

@@ -21,10 +21,10 @@ void test_scene_init(struct test_scene *t)
 	t->s.arena_height = 10.0;
 	t->s.boxes = t->boxes;
 	t->s.robots = t->robots;
-	t->s.home = (struct scene_cylinder){ 9.5, 9.5, 0.25, 0.1, 0.0,
-					     SCENE_RED };
-	t->s.object = (struct scene_cylinder){ 9.5, 0.5, 0.225, 0.2, 0.0,
-					       SCENE_BLUE };
+	t->s.home =
+		(struct scene_cylinder){ 9.5, 9.5, 0.25, 0.1, 0.0, SCENE_RED };
+	t->s.object = (struct scene_cylinder){ 9.5, 0.5, 0.225,
+					       0.2, 0.0, SCENE_BLUE };
 	test_scene_add_robot(t, 2.0, 5.0, 0.0, SCENE_GREEN);
 }
 
@@ -34,14 +34,14 @@ size_t test_scene_add_robot(struct test_scene *t, double x, double y,
 	size_t i = t->s.robot_count;
 
 	assert_true(i < TEST_MAX_ROBOTS);
-	t->robots[i] = (struct scene_cylinder){ x, y, 0.064, 0.07, yaw,
-						colour };
+	t->robots[i] =
+		(struct scene_cylinder){ x, y, 0.064, 0.07, yaw, colour };
 	t->s.robot_count = i + 1;
 	return i;
 }
 
-void test_scene_add_wall(struct test_scene *t, double x0, double y0,
-			 double x1, double y1)
+void test_scene_add_wall(struct test_scene *t, double x0, double y0, double x1,
+			 double y1)
 {
 	struct scene_box *b;
 
@@ -98,8 +98,7 @@ int test_count(const char *classes, char c)
 	return n;
 }
 
-void test_render_classes(const struct test_scene *t, size_t robot,
-			 char *out)
+void test_render_classes(const struct test_scene *t, size_t robot, char *out)
 {
 	struct camera_params p = test_params();
 	uint8_t lines[TEST_MAX_ROBOTS * TEST_WIDTH * 3];

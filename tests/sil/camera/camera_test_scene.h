@@ -32,8 +32,8 @@ size_t test_scene_add_robot(struct test_scene *t, double x, double y,
 			    double yaw, enum scene_colour colour);
 
 /* Add a wall from (x0, y0) to (x1, y1), 0.05 m thick, 0.2 m high. */
-void test_scene_add_wall(struct test_scene *t, double x0, double y0,
-			 double x1, double y1);
+void test_scene_add_wall(struct test_scene *t, double x0, double y0, double x1,
+			 double y1);
 
 /* The defaults of the scenario: 64 px, 60 deg, 6 m. */
 struct camera_params test_params(void);
@@ -53,7 +53,6 @@ int test_last(const char *classes, char c);
 int test_count(const char *classes, char c);
 
 /* Render every camera of t with a fresh rig, classify robot's line. */
-void test_render_classes(const struct test_scene *t, size_t robot,
-			 char *out);
+void test_render_classes(const struct test_scene *t, size_t robot, char *out);
 
 #endif /* CAMERA_TEST_SCENE_H */

@@ -37,9 +37,9 @@ static void object_ahead_is_a_wide_centred_blue_run(void **state)
 	test_render_classes(&t, 0, cls);
 	assert_centred_run(cls, 'B', 24, 1.0);
 	assert_true(test_last(cls, 'B') - test_first(cls, 'B') + 1 <= 31);
-	assert_int_equal(test_count(cls, 'B'), test_count(cls, 'B') +
-			 test_count(cls, 'R') + test_count(cls, 'G') +
-			 test_count(cls, 'O'));
+	assert_int_equal(test_count(cls, 'B'),
+			 test_count(cls, 'B') + test_count(cls, 'R') +
+				 test_count(cls, 'G') + test_count(cls, 'O'));
 }
 
 static void home_ahead_is_red(void **state)
@@ -97,7 +97,8 @@ static void robots_are_seen_from_close_to_far(void **state)
 		assert_true(test_count(cls, 'G') >= (int)floor(px) - 1);
 		assert_true(test_count(cls, 'G') <= (int)ceil(px) + 1);
 		assert_true(fabs((test_first(cls, 'G') + test_last(cls, 'G')) /
-				 2.0 - 31.5) <= 1.0);
+					 2.0 -
+				 31.5) <= 1.0);
 	}
 }
 
@@ -131,8 +132,9 @@ static void palette_matches_the_segmentation(void **state)
 		enum scene_colour scene;
 		char seen;
 	} want[] = {
-		{ SCENE_RED, 'R' }, { SCENE_BLUE, 'B' }, { SCENE_GREEN, 'G' },
-		{ SCENE_ORANGE, 'O' }, { SCENE_GREY, '.' },
+		{ SCENE_RED, 'R' },   { SCENE_BLUE, 'B' },
+		{ SCENE_GREEN, 'G' }, { SCENE_ORANGE, 'O' },
+		{ SCENE_GREY, '.' },
 	};
 	uint8_t rgb[3];
 	char cls[2];

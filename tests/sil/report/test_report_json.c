@@ -50,8 +50,7 @@ static void test_quote_utf8(void **state)
 	assert_quoted("\xed\xa0\x80", "\"\\ufffd\\ufffd\\ufffd\"");
 	assert_quoted("\xe2\x82", "\"\\ufffd\\ufffd\"");
 	/* Above U+10FFFF. */
-	assert_quoted("\xf4\x90\x80\x80",
-		      "\"\\ufffd\\ufffd\\ufffd\\ufffd\"");
+	assert_quoted("\xf4\x90\x80\x80", "\"\\ufffd\\ufffd\\ufffd\\ufffd\"");
 }
 
 static void assert_number(double v, const char *expected)

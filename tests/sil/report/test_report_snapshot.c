@@ -42,8 +42,8 @@ struct image {
 };
 
 static const struct scene_box test_boxes[] = {
-	{ 2.0, 3.5, 1.0, 0.1, 0.2, 0 },        /* a straight wall */
-	{ 3.5, 1.0, 0.6, 0.1, 0.2, PI / 4 },   /* a diagonal one */
+	{ 2.0, 3.5, 1.0, 0.1, 0.2, 0 },      /* a straight wall */
+	{ 3.5, 1.0, 0.6, 0.1, 0.2, PI / 4 }, /* a diagonal one */
 };
 
 static struct scene_cylinder test_robots[] = {
@@ -91,16 +91,16 @@ static struct image read_png(const char *path)
 	return im;
 }
 
-static void assert_pixel(const struct image *im, unsigned i, unsigned j,
-			 int r, int g, int b)
+static void assert_pixel(const struct image *im, unsigned i, unsigned j, int r,
+			 int g, int b)
 {
 	const uint8_t *p;
 
 	assert_true(i < im->width && j < im->height);
 	p = im->rgb + 3 * ((size_t)j * im->width + i);
 	if (p[0] != r || p[1] != g || p[2] != b)
-		fail_msg("pixel (%u, %u) is (%d, %d, %d), not (%d, %d, %d)",
-			 i, j, p[0], p[1], p[2], r, g, b);
+		fail_msg("pixel (%u, %u) is (%d, %d, %d), not (%d, %d, %d)", i,
+			 j, p[0], p[1], p[2], r, g, b);
 }
 
 static void test_snapshot_content(void **state)
@@ -118,14 +118,14 @@ static void test_snapshot_content(void **state)
 	assert_int_equal(im.width, 210);
 	assert_int_equal(im.height, 210);
 
-	assert_pixel(&im, 30, 180, HOME);    /* Home's centre (0.5, 0.5) */
-	assert_pixel(&im, 155, 80, OBJECT);  /* the object's (3, 2.5) */
-	assert_pixel(&im, 0, 0, OUTSIDE);    /* the margin */
+	assert_pixel(&im, 30, 180, HOME);   /* Home's centre (0.5, 0.5) */
+	assert_pixel(&im, 155, 80, OBJECT); /* the object's (3, 2.5) */
+	assert_pixel(&im, 0, 0, OUTSIDE);   /* the margin */
 	assert_pixel(&im, 209, 209, OUTSIDE);
 	assert_pixel(&im, 50, 50, FLOOR);
-	assert_pixel(&im, 105, 30, WALL);    /* (2, 3.5) */
-	assert_pixel(&im, 190, 145, WALL);   /* (3.7, 1.2), on the diagonal */
-	assert_pixel(&im, 190, 165, FLOOR);  /* (3.7, 0.8), beside it */
+	assert_pixel(&im, 105, 30, WALL);   /* (2, 3.5) */
+	assert_pixel(&im, 190, 145, WALL);  /* (3.7, 1.2), on the diagonal */
+	assert_pixel(&im, 190, 165, FLOOR); /* (3.7, 0.8), beside it */
 
 	/* The robot at (2, 1) = pixel (105, 155) heads along +x: its tick
 	 * sticks out on the right, not on the left. */
@@ -138,8 +138,8 @@ static void test_snapshot_content(void **state)
 	assert_pixel(&im, 78, 106, GUIDE);
 	assert_pixel(&im, 85, 105, RING);
 	assert_pixel(&im, 80, 100, TICK);
-	assert_pixel(&im, 80, 107, GUIDE);   /* behind it: no tick */
-	assert_pixel(&im, 80, 109, FLOOR);   /* between disc and ring */
+	assert_pixel(&im, 80, 107, GUIDE); /* behind it: no tick */
+	assert_pixel(&im, 80, 109, FLOOR); /* between disc and ring */
 	free(im.rgb);
 }
 
@@ -218,14 +218,14 @@ static void test_overview(void **state)
 	im = read_png(path_in(dir, "overview.png"));
 	assert_int_equal(im.width, 210);
 	assert_int_equal(im.height, 210);
-	assert_pixel(&im, 85, 55, PATH);     /* (1.6, 3) */
-	assert_pixel(&im, 35, 55, PATH);     /* the start (0.6, 3) */
-	assert_pixel(&im, 135, 55, PATH);    /* the end (2.6, 3) */
+	assert_pixel(&im, 85, 55, PATH);  /* (1.6, 3) */
+	assert_pixel(&im, 35, 55, PATH);  /* the start (0.6, 3) */
+	assert_pixel(&im, 135, 55, PATH); /* the end (2.6, 3) */
 	assert_pixel(&im, 85, 58, FLOOR);
-	assert_pixel(&im, 140, 55, FLOOR);   /* not beyond the end */
-	assert_pixel(&im, 60, 155, RING);    /* guide mark at (1, 1) */
+	assert_pixel(&im, 140, 55, FLOOR); /* not beyond the end */
+	assert_pixel(&im, 60, 155, RING);  /* guide mark at (1, 1) */
 	assert_pixel(&im, 55, 155, FLOOR);
-	assert_pixel(&im, 155, 80, OBJECT);  /* the final scene on top */
+	assert_pixel(&im, 155, 80, OBJECT); /* the final scene on top */
 	assert_pixel(&im, 30, 180, HOME);
 	free(im.rgb);
 

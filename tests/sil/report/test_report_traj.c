@@ -16,8 +16,7 @@
 #include "report/report.h"
 #include "report_test_util.h"
 
-static void assert_file(const char *dir, const char *name,
-			const char *expected)
+static void assert_file(const char *dir, const char *name, const char *expected)
 {
 	size_t size;
 	char *text = read_whole(path_in(dir, name), &size);
@@ -50,11 +49,11 @@ static void test_csv_content(void **state)
 	assert_int_equal(report_traj_add_robot(traj, 0, 0.2, NAN, 1, 0, NULL,
 					       true),
 			 0);
-	assert_int_equal(report_traj_add_robot(traj, 2, 1.0 / 3.0, -0.5,
-					       1e-7, 0, "odd,\"name\"", false),
+	assert_int_equal(report_traj_add_robot(traj, 2, 1.0 / 3.0, -0.5, 1e-7,
+					       0, "odd,\"name\"", false),
 			 0);
-	assert_int_equal(report_traj_add_robot(traj, 2, 2, 1e39, 0, 0,
-					       "search", false),
+	assert_int_equal(report_traj_add_robot(traj, 2, 2, 1e39, 0, 0, "search",
+					       false),
 			 0);
 	assert_int_equal(report_traj_add_object(traj, 0, 3, 4), 0);
 	assert_int_equal(report_traj_add_object(traj, 0.5, 3.0625, INFINITY),

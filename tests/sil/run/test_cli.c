@@ -21,10 +21,25 @@ static int parse(int argc, const char **argv)
 
 static void every_option(void **state)
 {
-	const char *argv[] = { "sil_run", "scenarios/exp2.yaml", "--seed", "7",
-			       "--robots", "6", "--until", "90.5", "--out", "o",
-			       "--snapshot-every", "30", "--lcm-log", "l.log",
-			       "--lcm-url", "memq://", "--quiet" };
+	const char *argv[] = {
+		"sil_run",
+		"scenarios/exp2.yaml",
+		"--seed",
+		"7",
+		"--robots",
+		"6",
+		"--until",
+		"90.5",
+		"--out",
+		"o",
+		"--snapshot-every",
+		"30",
+		"--lcm-log",
+		"l.log",
+		"--lcm-url",
+		"memq://",
+		"--quiet"
+	};
 
 	(void)state;
 	assert_int_equal(parse(17, argv), 0);

@@ -101,11 +101,13 @@ void fixture_assert_clear(const struct scenario *sc, double gap)
 		for (j = 0; j < sc->wall_count; j++)
 			if (wall_gap(&sc->walls[j], p->x, p->y) < r + gap)
 				fail_msg("robot %zu at (%g, %g) touches wall "
-					 "%zu", i, p->x, p->y, j);
+					 "%zu",
+					 i, p->x, p->y, j);
 		for (j = 0; j < sc->block_count; j++)
 			if (block_gap(&sc->blocks[j], p->x, p->y) < r + gap)
 				fail_msg("robot %zu at (%g, %g) touches block "
-					 "%zu", i, p->x, p->y, j);
+					 "%zu",
+					 i, p->x, p->y, j);
 		if (hypot(p->x - sc->home.x, p->y - sc->home.y) <
 		    r + sc->home.radius + gap)
 			fail_msg("robot %zu touches Home", i);

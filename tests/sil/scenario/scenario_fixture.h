@@ -15,8 +15,7 @@
 
 /* Write text to SCENARIO_TEST_TMP/<name>.yaml and put that path into path
  * (len bytes). Fails the running test when the file cannot be written. */
-void fixture_write(char *path, size_t len, const char *name,
-		   const char *text);
+void fixture_write(char *path, size_t len, const char *name, const char *text);
 
 /* Load text (written as <name>.yaml) and fail the test unless it loads. */
 struct scenario *fixture_load(const char *name, const char *text);

@@ -28,8 +28,7 @@ static const char crowded_yaml[] =
 	"object: {position: [2.2, 1.5]}\n"
 	"robots: {count: 30, start_area: {min: [0.1, 0.1], max: [2.9, 2.9]}}\n";
 
-static struct scenario *place(const char *name, const char *yaml,
-			      uint32_t seed)
+static struct scenario *place(const char *name, const char *yaml, uint32_t seed)
 {
 	struct scenario *sc = fixture_load(name, yaml);
 	struct scenario_error err;
@@ -125,15 +124,16 @@ static void test_placement_prefix_is_stable(void **state)
 
 static void test_explicit_poses_kept(void **state)
 {
-	struct scenario *sc = fixture_load("explicit",
-		"arena: {width: 4, height: 4}\n"
-		"home: {position: [0.5, 0.5]}\n"
-		"object: {position: [3, 3]}\n"
-		"robots:\n"
-		"  poses:\n"
-		"    - {position: [1, 1], heading: 90}\n"
-		"    - {position: [1.5, 1], heading: 270}\n"
-		"    - {position: [2, 1]}\n");
+	struct scenario *sc =
+		fixture_load("explicit",
+			     "arena: {width: 4, height: 4}\n"
+			     "home: {position: [0.5, 0.5]}\n"
+			     "object: {position: [3, 3]}\n"
+			     "robots:\n"
+			     "  poses:\n"
+			     "    - {position: [1, 1], heading: 90}\n"
+			     "    - {position: [1.5, 1], heading: 270}\n"
+			     "    - {position: [2, 1]}\n");
 	struct scenario_error err;
 
 	(void)state;
@@ -169,7 +169,8 @@ static void test_set_robot_count(void **state)
 	assert_int_equal(err.line, 0);
 	assert_non_null(strstr(err.message, "must be 1 to 4096, not 0"));
 	assert_int_equal(scenario_set_robot_count(sc, SCENARIO_MAX_ROBOTS + 1,
-						  &err), -1);
+						  &err),
+			 -1);
 	/* More than the start area can hold: named with its line. */
 	assert_int_equal(scenario_set_robot_count(sc, 1000, &err), -1);
 	assert_int_equal(err.line, 7);
@@ -177,8 +178,8 @@ static void test_set_robot_count(void **state)
 	assert_non_null(strstr(err.message, "1000 robots asked for, but "
 					    "robots.start_area holds at most"));
 	snprintf(want, sizeof(want), "%s:7:21: 1000 robots", err.file);
-	assert_non_null(strstr(scenario_error_format(&err, got, sizeof(got)),
-			       want));
+	assert_non_null(
+		strstr(scenario_error_format(&err, got, sizeof(got)), want));
 	/* Failures leave the scenario as it was. */
 	assert_int_equal(sc->robots.count, 30);
 	assert_non_null(sc->robots.poses);
@@ -193,7 +194,8 @@ static void test_set_robot_count(void **state)
 
 static void test_defaults(void **state)
 {
-	struct scenario *sc = fixture_load("defaults",
+	struct scenario *sc = fixture_load(
+		"defaults",
 		"arena: {width: 5, height: 6}\n"
 		"walls: [{from: [2, 0], to: [2, 3]}]\n"
 		"blocks: [{min: [4, 4], max: [5, 5]}]\n"
@@ -230,7 +232,8 @@ static void test_defaults(void **state)
 
 static void test_values_read(void **state)
 {
-	struct scenario *sc = fixture_load("values",
+	struct scenario *sc = fixture_load(
+		"values",
 		"name: \"values test\"\n"
 		"arena:\n"
 		"  width: 6\n"
@@ -276,12 +279,12 @@ static void test_values_read(void **state)
 
 static void test_json_style_file(void **state)
 {
-	struct scenario *sc = fixture_load("json",
-		"{\"arena\": {\"width\": 4, \"height\": 4},\n"
-		" \"home\": {\"position\": [0.5, 0.5]},\n"
-		" \"object\": {\"position\": [3, 3], \"mass\": 1.25},\n"
-		" \"robots\": {\"poses\": [{\"position\": [2, 2], "
-		"\"heading\": -90}]}}\n");
+	struct scenario *sc = fixture_load(
+		"json", "{\"arena\": {\"width\": 4, \"height\": 4},\n"
+			" \"home\": {\"position\": [0.5, 0.5]},\n"
+			" \"object\": {\"position\": [3, 3], \"mass\": 1.25},\n"
+			" \"robots\": {\"poses\": [{\"position\": [2, 2], "
+			"\"heading\": -90}]}}\n");
 
 	(void)state;
 	assert_true(sc->object.mass == 1.25);

@@ -156,8 +156,8 @@ static void test_turn_in_place(void **state)
 static void test_arc(void **state)
 {
 	struct fixture *f = *state;
-	double v = 0.5 * (0.09 + 0.15), omega = (0.15 - 0.09) /
-						WORLD_KHEPERA_AXLE_M;
+	double v = 0.5 * (0.09 + 0.15),
+	       omega = (0.15 - 0.09) / WORLD_KHEPERA_AXLE_M;
 	struct world_pose a, b;
 
 	world_place_robot(f->w, 0, (struct world_pose){ 5.0, 5.0, 0.0 });
@@ -220,10 +220,10 @@ static void test_out_of_range_robot_ignored(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test_setup_teardown(test_speed_linear_in_pwm,
-						setup, teardown),
-		cmocka_unit_test_setup_teardown(test_stopped_robot_stays,
-						setup, teardown),
+		cmocka_unit_test_setup_teardown(test_speed_linear_in_pwm, setup,
+						teardown),
+		cmocka_unit_test_setup_teardown(test_stopped_robot_stays, setup,
+						teardown),
 		cmocka_unit_test_setup_teardown(test_turn_in_place, setup,
 						teardown),
 		cmocka_unit_test_setup_teardown(test_arc, setup, teardown),

@@ -30,8 +30,8 @@ static struct world *make_world(struct scenario *sc)
 
 static void test_curve_points(void **state)
 {
-	static const double m[] = { 0.0, 0.018, 0.036, 0.0675, 0.1035,
-				    0.153, 0.45 };
+	static const double m[] = { 0.0,    0.018, 0.036, 0.0675,
+				    0.1035, 0.153, 0.45 };
 	static const double c[] = { 3983, 2645, 841, 193, 60, 23, 7 };
 	double d, last = 1e9;
 	size_t i;
@@ -55,12 +55,11 @@ static void test_curve_points(void **state)
 static void test_angles(void **state)
 {
 	(void)state;
-	assert_true(fabs(world_ir_angle(HAL_IR_BACK_LEFT) -
-			 129.0 * DEG) < 1e-9);
-	assert_true(fabs(world_ir_angle(HAL_IR_FRONT_RIGHT) +
-			 13.0 * DEG) < 1e-9);
-	assert_true(fabs(world_ir_angle(HAL_IR_BACK) - 180.0 * DEG) <
+	assert_true(fabs(world_ir_angle(HAL_IR_BACK_LEFT) - 129.0 * DEG) <
 		    1e-9);
+	assert_true(fabs(world_ir_angle(HAL_IR_FRONT_RIGHT) + 13.0 * DEG) <
+		    1e-9);
+	assert_true(fabs(world_ir_angle(HAL_IR_BACK) - 180.0 * DEG) < 1e-9);
 	assert_true(world_ir_angle(HAL_IR_COUNT) == 0.0);
 }
 
@@ -98,8 +97,8 @@ static void face_wall(struct world *w, unsigned i, double d)
 
 static void test_wall_distances(void **state)
 {
-	static const double d[] = { 0.0, 0.005, 0.018, 0.027, 0.036, 0.05,
-				    0.0675, 0.1035, 0.153, 0.3 };
+	static const double d[] = { 0.0,  0.005,  0.018,  0.027, 0.036,
+				    0.05, 0.0675, 0.1035, 0.153, 0.3 };
 	static const unsigned sensors[] = { HAL_IR_FRONT_LEFT, HAL_IR_LEFT_45,
 					    HAL_IR_RIGHT_90, HAL_IR_BACK };
 	struct scenario *sc = wts_new(4.0, 4.0, 1);
@@ -204,10 +203,12 @@ static void test_other_robot_seen_self_never(void **state)
 	sc->sensors.ir_noise = 0.0;
 	sc->robots.poses[0] = (struct scenario_pose){ 2.0, 2.0, 0.0, { 0, 0 } };
 	/* robot 1 in the direction of robot 0's 77 degree sensor, 2 cm off */
-	sc->robots.poses[1].x = 2.0 + (2 * KHEPERA_RADIUS_M + 0.02) *
-				      cos(world_ir_angle(HAL_IR_LEFT_90));
-	sc->robots.poses[1].y = 2.0 + (2 * KHEPERA_RADIUS_M + 0.02) *
-				      sin(world_ir_angle(HAL_IR_LEFT_90));
+	sc->robots.poses[1].x = 2.0 +
+				(2 * KHEPERA_RADIUS_M + 0.02) *
+					cos(world_ir_angle(HAL_IR_LEFT_90));
+	sc->robots.poses[1].y = 2.0 +
+				(2 * KHEPERA_RADIUS_M + 0.02) *
+					sin(world_ir_angle(HAL_IR_LEFT_90));
 	w = make_world(sc);
 	world_rng_seed(&rng, 6);
 	left = read_stats(w, 0, HAL_IR_LEFT_90, &rng);
@@ -238,12 +239,12 @@ static void test_object_and_home_seen(void **state)
 	sc->home.y = 3.0;
 	/* robot 0: back to the object, 3 cm from its rim */
 	sc->robots.poses[0] = (struct scenario_pose){
-		2.0 - 0.225 - 0.03 - KHEPERA_RADIUS_M, 2.0, DEG * 180.0,
-		{ 0, 0 } };
+		2.0 - 0.225 - 0.03 - KHEPERA_RADIUS_M, 2.0, DEG * 180.0, { 0, 0 }
+	};
 	/* robot 1: facing Home, its front pair 5 cm from Home's rim */
 	sc->robots.poses[1] = (struct scenario_pose){
-		1.0, 3.0 - 0.25 - 0.05 - KHEPERA_RADIUS_M, DEG * 90.0,
-		{ 0, 0 } };
+		1.0, 3.0 - 0.25 - 0.05 - KHEPERA_RADIUS_M, DEG * 90.0, { 0, 0 }
+	};
 	w = make_world(sc);
 	world_rng_seed(&rng, 8);
 	assert_true(fabs(read_stats(w, 0, HAL_IR_BACK, &rng).mean -

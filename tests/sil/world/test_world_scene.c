@@ -33,7 +33,8 @@ static void test_scene_contents(void **state)
 	sc->blocks[0].y1 = 6.0;
 	sc->blocks[0].height = 0.3;
 	sc->robots.poses[0] = (struct scenario_pose){ 2.0, 4.0, 0.5, { 0, 0 } };
-	sc->robots.poses[1] = (struct scenario_pose){ 5.0, 1.0, -2.0, { 0, 0 } };
+	sc->robots.poses[1] =
+		(struct scenario_pose){ 5.0, 1.0, -2.0, { 0, 0 } };
 	sc->home.x = 0.6;
 	sc->home.y = 5.0;
 	w = world_create(sc, err, sizeof(err));

@@ -111,8 +111,9 @@ static void test_side_sensors(void **state)
 	w = make_world(sc);
 	world_rng_seed(&rng, 12);
 	/* facing north, the east wall 1.5 m to the right */
-	world_place_robot(w, 0, (struct world_pose){ 6.0 - KHEPERA_RADIUS_M -
-						     gap, 3.0, 90.0 * DEG });
+	world_place_robot(w, 0,
+			  (struct world_pose){ 6.0 - KHEPERA_RADIUS_M - gap,
+					       3.0, 90.0 * DEG });
 	assert_true(fabs(read_stats(w, HAL_SONAR_RIGHT_90, &rng).mean -
 			 100.0 * gap) < 1.0);
 	/* the -46 degree sensor: 1/cos(44 deg) farther, less the cone's
@@ -149,8 +150,9 @@ static void test_no_echo_in_open(void **state)
 			assert_int_equal(cm[i], HAL_SONAR_NO_ECHO);
 	}
 	/* a wall at 4.2 m is beyond range too */
-	world_place_robot(w, 0, (struct world_pose){ 12.0 - KHEPERA_RADIUS_M -
-						     4.2, 6.0, 0.0 });
+	world_place_robot(w, 0,
+			  (struct world_pose){ 12.0 - KHEPERA_RADIUS_M - 4.2,
+					       6.0, 0.0 });
 	assert_int_equal(read_stats(w, HAL_SONAR_FRONT, &rng).no_echo, READS);
 	world_destroy(w);
 	wts_free(sc);
@@ -166,7 +168,8 @@ static void test_sees_object(void **state)
 	sc->object.x = 3.0;
 	sc->object.y = 3.0;
 	sc->robots.poses[0] = (struct scenario_pose){
-		3.0 - 0.225 - 0.8 - KHEPERA_RADIUS_M, 3.0, 0.0, { 0, 0 } };
+		3.0 - 0.225 - 0.8 - KHEPERA_RADIUS_M, 3.0, 0.0, { 0, 0 }
+	};
 	w = make_world(sc);
 	world_rng_seed(&rng, 14);
 	assert_true(fabs(read_stats(w, HAL_SONAR_FRONT, &rng).mean - 80.0) <
