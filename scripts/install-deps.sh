@@ -5,7 +5,7 @@ set -eu
 
 packages="cmake make gcc pkg-config libode-dev libyaml-dev liblcm-dev liblcm-bin
 libglib2.0-dev libcmocka-dev libosmesa6-dev libpng-dev
-gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user-static clang-format-14"
+gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user-static clang-format-14 cppcheck"
 
 missing=""
 for p in $packages; do

@@ -50,6 +50,17 @@ if(KHEPERA_PLATFORM STREQUAL "sil")
                    -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
   set_tests_properties(c_files_follow_clang_format PROPERTIES LABELS no-sanitize)
+  # cppcheck over firmware/, hal/ and sil/: warnings, portability and
+  # performance; a finding fails the test (suppress inline, saying why).
+  find_program(CPPCHECK cppcheck REQUIRED)
+  add_test(NAME cppcheck_is_clean
+           COMMAND ${CPPCHECK} --quiet --error-exitcode=1 --inline-suppr
+                   --enable=warning,portability,performance
+                   -I ${PROJECT_SOURCE_DIR}/firmware/interface
+                   -I ${PROJECT_SOURCE_DIR}/hal -I ${PROJECT_SOURCE_DIR}/sil
+                   ${PROJECT_SOURCE_DIR}/firmware ${PROJECT_SOURCE_DIR}/hal
+                   ${PROJECT_SOURCE_DIR}/sil)
+  set_tests_properties(cppcheck_is_clean PROPERTIES LABELS no-sanitize)
   foreach(part scenario world camera bus report run)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sil/${part}/CMakeLists.txt)
       add_subdirectory(sil/${part})

@@ -242,6 +242,8 @@ static void wedge_cells(const struct camera_grid *g,
 	static const double axis[4][2] = {
 		{ 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 }
 	};
+	/* Both ends start at the apex and are moved apart below. */
+	/* cppcheck-suppress duplicateAssignExpression */
 	double x0 = w->x, x1 = w->x, y0 = w->y, y1 = w->y, r = w->radius;
 	int k;
 

@@ -62,6 +62,8 @@ static void set_body_pose(dBodyID body, struct world_pose pose)
 {
 	dQuaternion q;
 
+	/* cppcheck sees no ODE header, so not that dQuaternion is an array. */
+	/* cppcheck-suppress uninitvar */
 	yaw_quaternion(pose.yaw, q);
 	dBodySetPosition(body, pose.x, pose.y, 0.0);
 	dBodySetQuaternion(body, q);
@@ -79,6 +81,8 @@ static void keep_planar(dBodyID body)
 	double x = p[0], y = p[1], vx = v[0], vy = v[1], wz = av[2];
 	dQuaternion q;
 
+	/* As in set_body_pose(): */
+	/* cppcheck-suppress uninitvar */
 	yaw_quaternion(body_yaw(body), q);
 	dBodySetPosition(body, x, y, 0.0);
 	dBodySetQuaternion(body, q);
