@@ -30,19 +30,19 @@ struct sim_actuators {
 struct sensor_sample {
 	uint16_t ir[HAL_IR_COUNT];
 	int16_t sonar_cm[HAL_SONAR_COUNT];
-	int has_image;        /* a new camera image comes with this frame */
+	int has_image; /* a new camera image comes with this frame */
 	uint32_t image_sequence;
 	uint16_t width_px;
 	float fov_rad;
-	const uint8_t *rgb;   /* width_px * 3 bytes; borrowed for the call */
+	const uint8_t *rgb; /* width_px * 3 bytes; borrowed for the call */
 };
 
 /* A sensor fault one robot's HAL applies to what it receives, while
  * from_s <= hal_time_s() < until_s (docs/scenarios.md, faults). */
 enum sim_sensor_fault_kind {
-	SIM_FAULT_IR_STUCK = 0,  /* IR channel reads ir_value */
-	SIM_FAULT_SONAR_SILENT,  /* sonar channel (-1: all) reads no echo */
-	SIM_FAULT_CAMERA_DARK    /* new images hold no blobs */
+	SIM_FAULT_IR_STUCK = 0, /* IR channel reads ir_value */
+	SIM_FAULT_SONAR_SILENT, /* sonar channel (-1: all) reads no echo */
+	SIM_FAULT_CAMERA_DARK   /* new images hold no blobs */
 };
 
 struct sim_sensor_fault {
@@ -68,10 +68,9 @@ struct sensor_bus;
  * every channel against every subscription once, here). A bus and its HALs
  * are used by one thread at a time.
  */
-struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
-				     const char *log_path,
-				     const struct sim_actuators *act,
-				     double tick_s, char *err, size_t len);
+struct sensor_bus *sensor_bus_create(
+	const char *url, size_t robot_count, const char *log_path,
+	const struct sim_actuators *act, double tick_s, char *err, size_t len);
 void sensor_bus_destroy(struct sensor_bus *bus);
 
 /* The simulated time every HAL reports from now on. */

@@ -71,8 +71,7 @@ static void write_faults(struct json_writer *w, const struct report_result *r)
 }
 
 /* Build the document; the caller checks json_finish(). */
-static void write_document(struct json_writer *w,
-			   const struct report_result *r)
+static void write_document(struct json_writer *w, const struct report_result *r)
 {
 	size_t i;
 

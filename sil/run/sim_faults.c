@@ -12,8 +12,8 @@ struct sim_faults {
 	struct scenario_fault *list; /* the schedule, owned */
 	size_t count;
 	struct sim_sensor_fault *sensor; /* grouped by robot, owned */
-	double next_event_s; /* nothing changes before this time */
-	double *factors;     /* per robot: current left and right factor */
+	double next_event_s;             /* nothing changes before this time */
+	double *factors; /* per robot: current left and right factor */
 	size_t robots;
 };
 
@@ -38,9 +38,11 @@ static struct sim_sensor_fault to_sensor_fault(const struct scenario_fault *sf)
 {
 	struct sim_sensor_fault out;
 
-	out.kind = sf->kind == SCENARIO_FAULT_IR_STUCK ? SIM_FAULT_IR_STUCK :
+	out.kind = sf->kind == SCENARIO_FAULT_IR_STUCK ?
+			   SIM_FAULT_IR_STUCK :
 		   sf->kind == SCENARIO_FAULT_SONAR_SILENT ?
-		   SIM_FAULT_SONAR_SILENT : SIM_FAULT_CAMERA_DARK;
+			   SIM_FAULT_SONAR_SILENT :
+			   SIM_FAULT_CAMERA_DARK;
 	out.channel = sf->channel;
 	out.ir_value = (uint16_t)sf->value;
 	out.from_s = sf->from_s;
@@ -61,8 +63,8 @@ static int give_sensor_faults(struct sim_faults *f, struct sensor_bus *bus)
 		for (i = 0; i < f->count; i++)
 			if (f->list[i].robot == r &&
 			    is_sensor_fault(&f->list[i]))
-				f->sensor[used++] =
-					to_sensor_fault(&f->list[i]);
+				f->sensor[used++] = to_sensor_fault(
+					&f->list[i]);
 		if (used > first &&
 		    sensor_bus_set_faults(bus, r, f->sensor + first,
 					  used - first) != 0)
@@ -71,9 +73,9 @@ static int give_sensor_faults(struct sim_faults *f, struct sensor_bus *bus)
 	return 0;
 }
 
-struct sim_faults *sim_faults_create(const struct scenario *sc,
-				     struct world *w, struct sensor_bus *bus,
-				     char *err, size_t len)
+struct sim_faults *sim_faults_create(const struct scenario *sc, struct world *w,
+				     struct sensor_bus *bus, char *err,
+				     size_t len)
 {
 	struct sim_faults *f = calloc(1, sizeof(*f));
 	size_t i;
@@ -83,15 +85,16 @@ struct sim_faults *sim_faults_create(const struct scenario *sc,
 	f->world = w;
 	f->robots = sc->robots.count;
 	f->next_event_s = HUGE_VAL;
-	if (scenario_fault_schedule(sc, sc->sim.seed, &f->list,
-				    &f->count) != 0) {
-		snprintf(err, len, "faults: cannot draw the schedule (out of "
+	if (scenario_fault_schedule(sc, sc->sim.seed, &f->list, &f->count) !=
+	    0) {
+		snprintf(err, len,
+			 "faults: cannot draw the schedule (out of "
 			 "memory, or more random deaths than robots)");
 		sim_faults_destroy(f);
 		return NULL;
 	}
-	f->factors = malloc(2 * (f->robots ? f->robots : 1) *
-			    sizeof(*f->factors));
+	f->factors = malloc(
+		2 * (f->robots ? f->robots : 1) * sizeof(*f->factors));
 	if (f->factors == NULL)
 		goto out_of_memory;
 	for (i = 0; i < 2 * f->robots; i++)

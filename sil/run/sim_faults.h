@@ -22,9 +22,9 @@ struct sim_faults;
  * scenario cannot give its schedule. A scenario without faults gives an
  * empty schedule whose updates do nothing.
  */
-struct sim_faults *sim_faults_create(const struct scenario *sc,
-				     struct world *w, struct sensor_bus *bus,
-				     char *err, size_t len);
+struct sim_faults *sim_faults_create(const struct scenario *sc, struct world *w,
+				     struct sensor_bus *bus, char *err,
+				     size_t len);
 void sim_faults_destroy(struct sim_faults *f);
 
 /* Apply what is due at simulated time t (non-decreasing from call to

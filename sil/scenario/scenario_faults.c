@@ -42,7 +42,8 @@ static int check_value(const struct scenario *sc,
 		    f->channel != SCENARIO_FAULT_WHEEL_RIGHT)
 			return scenario_error_set(err, sc->path, f->src,
 						  "faults[%zu]: wheel must be "
-						  "left or right", i);
+						  "left or right",
+						  i);
 		value = &scenario_range_slip;
 		break;
 	case SCENARIO_FAULT_DEATH:
@@ -56,13 +57,14 @@ static int check_value(const struct scenario *sc,
 	if (channel && !scenario_range_contains(channel, f->channel))
 		return scenario_error_set(err, sc->path, f->src,
 					  "faults[%zu]: channel %d out of "
-					  "range %g to %g", i, f->channel,
-					  channel->lo, channel->hi);
+					  "range %g to %g",
+					  i, f->channel, channel->lo,
+					  channel->hi);
 	if (value && !scenario_range_contains(value, f->value))
 		return scenario_error_set(err, sc->path, f->src,
 					  "faults[%zu]: value %g out of range "
-					  "%g to %g", i, f->value, value->lo,
-					  value->hi);
+					  "%g to %g",
+					  i, f->value, value->lo, value->hi);
 	return 0;
 }
 
@@ -80,8 +82,8 @@ int scenario_faults_check(const struct scenario *sc, size_t robot_count,
 			return scenario_error_set(err, sc->path, f->src,
 						  "faults[%zu]: robot %zu does "
 						  "not exist: the run has %zu "
-						  "robots (0 to %zu)", i,
-						  f->robot, robot_count,
+						  "robots (0 to %zu)",
+						  i, f->robot, robot_count,
 						  robot_count - 1);
 	}
 	if (sc->faults.random_deaths > robot_count)
@@ -99,7 +101,8 @@ int scenario_faults_check(const struct scenario *sc, size_t robot_count,
 		return scenario_error_set(err, sc->path, sc->faults.random_src,
 					  "faults: random deaths between "
 					  "[%g, %g] s: want 0 <= a <= b <= "
-					  "1e+07", sc->faults.random_from_s,
+					  "1e+07",
+					  sc->faults.random_from_s,
 					  sc->faults.random_until_s);
 	return 0;
 }
@@ -128,8 +131,7 @@ int scenario_fault_schedule(const struct scenario *sc, uint32_t seed,
 		return -1;
 	}
 	if (sc->faults.count)
-		memcpy(list, sc->faults.list,
-		       sc->faults.count * sizeof(*list));
+		memcpy(list, sc->faults.list, sc->faults.count * sizeof(*list));
 	/* A partial Fisher-Yates shuffle: the first `deaths` robots of a
 	 * random order, each with its own time. */
 	for (i = 0; i < n && deaths; i++)

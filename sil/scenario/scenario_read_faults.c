@@ -30,8 +30,8 @@ enum fault_key {
 };
 
 static const char *const fault_keys[FAULT_KEY_COUNT] = {
-	"kind", "robot", "at", "from", "until", "channel", "value", "wheel",
-	"factor", "count", "between"
+	"kind",  "robot", "at",     "from",  "until",  "channel",
+	"value", "wheel", "factor", "count", "between"
 };
 
 #define BIT(k) (1u << (k))
@@ -50,20 +50,20 @@ static const struct {
 				   BIT(KEY_ROBOT) | BIT(KEY_AT) },
 	[SCENARIO_FAULT_IR_STUCK] = { "ir_stuck",
 				      BIT(KEY_ROBOT) | BIT(KEY_CHANNEL) |
-				      BIT(KEY_VALUE) | WINDOW,
+					      BIT(KEY_VALUE) | WINDOW,
 				      BIT(KEY_ROBOT) | BIT(KEY_CHANNEL) |
-				      BIT(KEY_VALUE) },
+					      BIT(KEY_VALUE) },
 	[SCENARIO_FAULT_SONAR_SILENT] = { "sonar_silent",
 					  BIT(KEY_ROBOT) | BIT(KEY_CHANNEL) |
-					  WINDOW, BIT(KEY_ROBOT) },
-	[SCENARIO_FAULT_CAMERA_DARK] = { "camera_dark",
-					 BIT(KEY_ROBOT) | WINDOW,
+						  WINDOW,
+					  BIT(KEY_ROBOT) },
+	[SCENARIO_FAULT_CAMERA_DARK] = { "camera_dark", BIT(KEY_ROBOT) | WINDOW,
 					 BIT(KEY_ROBOT) },
 	[SCENARIO_FAULT_WHEEL_SLIP] = { "wheel_slip",
 					BIT(KEY_ROBOT) | BIT(KEY_WHEEL) |
-					BIT(KEY_FACTOR) | WINDOW,
+						BIT(KEY_FACTOR) | WINDOW,
 					BIT(KEY_ROBOT) | BIT(KEY_WHEEL) |
-					BIT(KEY_FACTOR) },
+						BIT(KEY_FACTOR) },
 	[KIND_RANDOM_DEATHS] = { "random_deaths",
 				 BIT(KEY_COUNT) | BIT(KEY_BETWEEN),
 				 BIT(KEY_COUNT) | BIT(KEY_BETWEEN) },
@@ -95,12 +95,12 @@ static void key_list(unsigned mask, char *buf, size_t len)
 	used = (size_t)snprintf(buf, len, "kind");
 	for (i = 1; i < FAULT_KEY_COUNT && used < len; i++)
 		if (mask & BIT(i))
-			used += (size_t)snprintf(buf + used, len - used,
-						 ", %s", fault_keys[i]);
+			used += (size_t)snprintf(buf + used, len - used, ", %s",
+						 fault_keys[i]);
 }
 
-static int read_kind(struct yaml_ctx *ctx, yaml_node_t *node,
-		     const char *what, unsigned *kind)
+static int read_kind(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		     unsigned *kind)
 {
 	char name[32], list[128], key_what[64];
 	unsigned i;
@@ -161,8 +161,8 @@ static int read_num(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
 	return yaml_read_number(ctx, node, key_what, range, out);
 }
 
-static int read_wheel(struct yaml_ctx *ctx, yaml_node_t *node,
-		      const char *what, int *wheel)
+static int read_wheel(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
+		      int *wheel)
 {
 	char name[16], key_what[64];
 
@@ -217,8 +217,8 @@ static int read_random_deaths(struct yaml_ctx *ctx, const struct yaml_entry *e,
 		return scenario_error_set(ctx->err, ctx->file, yaml_src(item),
 					  "%s: a second random_deaths item "
 					  "(the first is at line %d): give "
-					  "one, with the total count", what,
-					  sc->faults.random_src.line);
+					  "one, with the total count",
+					  what, sc->faults.random_src.line);
 	snprintf(key_what, sizeof(key_what), "%s.between", what);
 	if (read_int(ctx, e[KEY_COUNT].value, what, "count",
 		     &scenario_range_robots, &count) ||
@@ -230,8 +230,8 @@ static int read_random_deaths(struct yaml_ctx *ctx, const struct yaml_entry *e,
 		return scenario_error_set(ctx->err, ctx->file,
 					  yaml_src(e[KEY_BETWEEN].value),
 					  "%s must be [a, b] with 0 <= a <= b "
-					  "<= 1e+07 s, not [%g, %g]", key_what,
-					  between[0], between[1]);
+					  "<= 1e+07 s, not [%g, %g]",
+					  key_what, between[0], between[1]);
 	sc->faults.random_deaths = (size_t)count;
 	sc->faults.random_from_s = between[0];
 	sc->faults.random_until_s = between[1];
@@ -286,9 +286,8 @@ static int read_fault(struct yaml_ctx *ctx, yaml_node_t *item, size_t index,
 	case SCENARIO_FAULT_SONAR_SILENT:
 		f->channel = SCENARIO_FAULT_ALL_CHANNELS;
 		if (e[KEY_CHANNEL].value) {
-			if (read_int(ctx, e[KEY_CHANNEL].value, what,
-				     "channel", &scenario_range_sonar_channel,
-				     &n))
+			if (read_int(ctx, e[KEY_CHANNEL].value, what, "channel",
+				     &scenario_range_sonar_channel, &n))
 				return -1;
 			f->channel = (int)n;
 		}

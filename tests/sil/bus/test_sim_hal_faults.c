@@ -126,9 +126,8 @@ static void test_silent_sonar_reads_no_echo(void **state)
 
 static void test_dark_camera_gives_no_blobs(void **state)
 {
-	const struct sim_sensor_fault dark = {
-		SIM_FAULT_CAMERA_DARK, 0, 0, 2.0, 3.0
-	};
+	const struct sim_sensor_fault dark = { SIM_FAULT_CAMERA_DARK, 0, 0, 2.0,
+					       3.0 };
 	struct sensor_bus *bus = open_bus();
 	struct hal_camera_frame frame;
 	int c;
@@ -162,9 +161,8 @@ static void test_dark_camera_gives_no_blobs(void **state)
 
 static void test_bad_arguments_are_refused(void **state)
 {
-	const struct sim_sensor_fault dark = {
-		SIM_FAULT_CAMERA_DARK, 0, 0, 0.0, 1.0
-	};
+	const struct sim_sensor_fault dark = { SIM_FAULT_CAMERA_DARK, 0, 0, 0.0,
+					       1.0 };
 	struct sensor_bus *bus = open_bus();
 
 	(void)state;

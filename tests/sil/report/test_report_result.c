@@ -116,7 +116,8 @@ static void test_faults_listed(void **state)
 	r.fault_count = 2;
 	r.faults = faults;
 	text = write_and_read(dir, &r);
-	assert_non_null(strstr(text,
+	assert_non_null(strstr(
+		text,
 		"    {\"id\": 2, \"state\": null, \"x\": null, \"y\": 4, "
 		"\"yaw\": null, \"guide\": false}\n"
 		"  ],\n"

@@ -20,11 +20,12 @@
 
 /* A valid scenario of 4 robots, one section per line (lines 1-4); the
  * faults start at line 5, their items at line 6. */
-#define BASE "arena: {width: 4, height: 4}\n" \
-	     "home: {position: [0.5, 0.5]}\n" \
-	     "object: {position: [3, 3]}\n" \
-	     "robots: {count: 4, start_area: {min: [1, 1], max: [2, 2]}}\n" \
-	     "faults:\n"
+#define BASE \
+	"arena: {width: 4, height: 4}\n" \
+	"home: {position: [0.5, 0.5]}\n" \
+	"object: {position: [3, 3]}\n" \
+	"robots: {count: 4, start_area: {min: [1, 1], max: [2, 2]}}\n" \
+	"faults:\n"
 
 static void expect_error(const char *name, const char *faults, int line,
 			 int column, const char *needle)
@@ -51,7 +52,8 @@ static void expect_error(const char *name, const char *faults, int line,
 
 static void test_every_kind_reads(void **state)
 {
-	struct scenario *sc = fixture_load("faults_ok", BASE
+	struct scenario *sc = fixture_load(
+		"faults_ok", BASE
 		"  - {kind: death, robot: 1, at: 12.5}\n"
 		"  - {kind: ir_stuck, robot: 2, channel: 3, value: 3000, "
 		"from: 5, until: 9}\n"
@@ -109,8 +111,10 @@ static void test_missing_kind(void **state)
 static void test_key_of_another_kind(void **state)
 {
 	(void)state;
-	expect_error("f_other", "  - {kind: death, robot: 0, at: 3, "
-		     "value: 7}\n", 6, 36,
+	expect_error("f_other",
+		     "  - {kind: death, robot: 0, at: 3, "
+		     "value: 7}\n",
+		     6, 36,
 		     "faults[0]: 'value' does not apply to a death fault "
 		     "(its keys: kind, robot, at)");
 }
@@ -118,11 +122,12 @@ static void test_key_of_another_kind(void **state)
 static void test_missing_required_key(void **state)
 {
 	(void)state;
-	expect_error("f_req", "  - {kind: death, robot: 0}\n"
-		     "  - {kind: ir_stuck, robot: 0, value: 4}\n", 6, 5,
-		     "faults[0]: missing required key 'at'");
-	expect_error("f_req2", "  - {kind: ir_stuck, robot: 0, value: 4}\n",
-		     6, 5, "faults[0]: missing required key 'channel'");
+	expect_error("f_req",
+		     "  - {kind: death, robot: 0}\n"
+		     "  - {kind: ir_stuck, robot: 0, value: 4}\n",
+		     6, 5, "faults[0]: missing required key 'at'");
+	expect_error("f_req2", "  - {kind: ir_stuck, robot: 0, value: 4}\n", 6,
+		     5, "faults[0]: missing required key 'channel'");
 }
 
 static void test_unknown_key(void **state)
@@ -135,21 +140,28 @@ static void test_unknown_key(void **state)
 static void test_values_out_of_range(void **state)
 {
 	(void)state;
-	expect_error("f_chan", "  - {kind: ir_stuck, robot: 0, channel: 9, "
-		     "value: 4}\n", 6, 41,
-		     "faults[0].channel must be >= 0 and <= 8, not 9");
-	expect_error("f_value", "  - {kind: ir_stuck, robot: 0, channel: 1, "
-		     "value: 5000}\n", 6, 51,
+	expect_error("f_chan",
+		     "  - {kind: ir_stuck, robot: 0, channel: 9, "
+		     "value: 4}\n",
+		     6, 41, "faults[0].channel must be >= 0 and <= 8, not 9");
+	expect_error("f_value",
+		     "  - {kind: ir_stuck, robot: 0, channel: 1, "
+		     "value: 5000}\n",
+		     6, 51,
 		     "faults[0].value must be >= 0 and <= 4095, not 5000");
-	expect_error("f_sonar", "  - {kind: sonar_silent, robot: 0, "
-		     "channel: 5}\n", 6, 45,
-		     "faults[0].channel must be >= 0 and <= 4, not 5");
-	expect_error("f_factor", "  - {kind: wheel_slip, robot: 0, wheel: "
-		     "left, factor: -0.5}\n", 6, 55,
+	expect_error("f_sonar",
+		     "  - {kind: sonar_silent, robot: 0, "
+		     "channel: 5}\n",
+		     6, 45, "faults[0].channel must be >= 0 and <= 4, not 5");
+	expect_error("f_factor",
+		     "  - {kind: wheel_slip, robot: 0, wheel: "
+		     "left, factor: -0.5}\n",
+		     6, 55,
 		     "faults[0].factor must be >= 0 and <= 10, not -0.5");
-	expect_error("f_wheel", "  - {kind: wheel_slip, robot: 0, wheel: "
-		     "middle, factor: 0.5}\n", 6, 41,
-		     "faults[0].wheel must be left or right");
+	expect_error("f_wheel",
+		     "  - {kind: wheel_slip, robot: 0, wheel: "
+		     "middle, factor: 0.5}\n",
+		     6, 41, "faults[0].wheel must be left or right");
 	expect_error("f_at", "  - {kind: death, robot: 0, at: -1}\n", 6, 33,
 		     "faults[0].at must be >= 0 and <= 10000000 s, not -1");
 }
@@ -157,16 +169,20 @@ static void test_values_out_of_range(void **state)
 static void test_window_backwards(void **state)
 {
 	(void)state;
-	expect_error("f_window", "  - {kind: camera_dark, robot: 0, from: 10, "
-		     "until: 5}\n", 6, 52,
+	expect_error("f_window",
+		     "  - {kind: camera_dark, robot: 0, from: 10, "
+		     "until: 5}\n",
+		     6, 52,
 		     "faults[0].until (5 s) must be later than from (10 s)");
 }
 
 static void test_robot_beyond_count(void **state)
 {
 	(void)state;
-	expect_error("f_robot", "  - {kind: death, robot: 0, at: 1}\n"
-		     "  - {kind: camera_dark, robot: 4}\n", 7, 5,
+	expect_error("f_robot",
+		     "  - {kind: death, robot: 0, at: 1}\n"
+		     "  - {kind: camera_dark, robot: 4}\n",
+		     7, 5,
 		     "faults[1]: robot 4 does not exist: the run has 4 robots "
 		     "(0 to 3)");
 }
@@ -174,20 +190,27 @@ static void test_robot_beyond_count(void **state)
 static void test_random_deaths_errors(void **state)
 {
 	(void)state;
-	expect_error("f_rcount", "  - {kind: random_deaths, count: 5, "
-		     "between: [1, 2]}\n", 6, 5,
+	expect_error("f_rcount",
+		     "  - {kind: random_deaths, count: 5, "
+		     "between: [1, 2]}\n",
+		     6, 5,
 		     "faults: 5 random deaths, but the run has only 4 robots");
-	expect_error("f_rwin", "  - {kind: random_deaths, count: 1, "
-		     "between: [20, 10]}\n", 6, 46,
+	expect_error("f_rwin",
+		     "  - {kind: random_deaths, count: 1, "
+		     "between: [20, 10]}\n",
+		     6, 46,
 		     "faults[0].between must be [a, b] with 0 <= a <= b");
-	expect_error("f_rtwice", "  - {kind: random_deaths, count: 1, "
+	expect_error("f_rtwice",
+		     "  - {kind: random_deaths, count: 1, "
 		     "between: [1, 2]}\n"
 		     "  - {kind: random_deaths, count: 1, between: [3, 4]}\n",
-		     7, 5, "faults[1]: a second random_deaths item (the first "
+		     7, 5,
+		     "faults[1]: a second random_deaths item (the first "
 		     "is at line 6)");
-	expect_error("f_rrobot", "  - {kind: random_deaths, robot: 1, "
-		     "count: 1, between: [1, 2]}\n", 6, 27,
-		     "'robot' does not apply to a random_deaths fault");
+	expect_error("f_rrobot",
+		     "  - {kind: random_deaths, robot: 1, "
+		     "count: 1, between: [1, 2]}\n",
+		     6, 27, "'robot' does not apply to a random_deaths fault");
 }
 
 static void test_not_a_list(void **state)
@@ -200,15 +223,16 @@ static void test_not_a_list(void **state)
 /* --robots fewer than a fault needs: refused at the fault, count kept. */
 static void test_fewer_robots_than_the_faults_need(void **state)
 {
-	struct scenario *sc = fixture_load("f_fewer", BASE
-		"  - {kind: death, robot: 3, at: 1}\n");
+	struct scenario *sc =
+		fixture_load("f_fewer",
+			     BASE "  - {kind: death, robot: 3, at: 1}\n");
 	struct scenario_error err;
 
 	(void)state;
 	assert_int_equal(scenario_set_robot_count(sc, 3, &err), -1);
 	assert_int_equal(err.line, 6);
 	assert_non_null(strstr(err.message, "robot 3 does not exist: the run "
-			       "has 3 robots"));
+					    "has 3 robots"));
 	assert_int_equal(sc->robots.count, 4);
 	assert_int_equal(scenario_set_robot_count(sc, 8, &err), 0);
 	scenario_free(sc);
@@ -216,7 +240,8 @@ static void test_fewer_robots_than_the_faults_need(void **state)
 
 static struct scenario *random_scenario(void)
 {
-	return fixture_load("f_random", BASE
+	return fixture_load(
+		"f_random", BASE
 		"  - {kind: camera_dark, robot: 0, from: 1, until: 2}\n"
 		"  - {kind: random_deaths, count: 3, between: [100, 200]}\n");
 }
@@ -257,8 +282,9 @@ static void test_random_deaths_schedule(void **state)
 /* Every robot dies once when all die: a permutation, over many seeds. */
 static void test_all_robots_die_once(void **state)
 {
-	struct scenario *sc = fixture_load("f_all", BASE
-		"  - {kind: random_deaths, count: 4, between: [0, 0]}\n");
+	struct scenario *sc = fixture_load(
+		"f_all",
+		BASE "  - {kind: random_deaths, count: 4, between: [0, 0]}\n");
 	struct scenario_fault *f;
 	size_t n, i;
 	uint32_t seed;
@@ -282,7 +308,8 @@ static void test_all_robots_die_once(void **state)
 
 static void test_no_faults_no_schedule(void **state)
 {
-	struct scenario *sc = fixture_load("f_none",
+	struct scenario *sc = fixture_load(
+		"f_none",
 		"arena: {width: 4, height: 4}\n"
 		"home: {position: [0.5, 0.5]}\n"
 		"object: {position: [3, 3]}\n"
