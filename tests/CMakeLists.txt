@@ -43,7 +43,7 @@ add_subdirectory(hal)
 add_subdirectory(firmware)
 
 if(KHEPERA_PLATFORM STREQUAL "sil")
-  foreach(part scenario world camera bus report run)
+  foreach(part scenario world camera bus report run replay)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sil/${part}/CMakeLists.txt)
       add_subdirectory(sil/${part})
     endif()

@@ -1,6 +1,24 @@
 # sil_report: what a run leaves in its --out folder (result.json, CSV
-# trajectories, PNG snapshots), every file written whole. API: report.h.
+# trajectories, PNG snapshots, replay.html), every file written whole.
+# API: report.h, replay.h.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+
+# The replay page is plain HTML/CSS/JS in replay/; this step builds it into
+# the library as C strings (replay_template.c), redone when a file changes.
+set(replay_parts ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.html
+                 ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.css
+                 ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.js)
+string(REPLACE ";" "|" replay_files "${replay_parts}")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/replay_template.c
+  COMMAND ${CMAKE_COMMAND}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_template.c
+          "-DNAMES=report_replay_html|report_replay_css|report_replay_js"
+          "-DFILES=${replay_files}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${replay_parts} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Building the replay page into sil_report"
+  VERBATIM)
 
 add_library(sil_report STATIC
   atomic_file.c
@@ -11,6 +29,8 @@ add_library(sil_report STATIC
   png_file.c
   raster.c
   render.c
+  replay.c
+  ${CMAKE_CURRENT_BINARY_DIR}/replay_template.c
   result.c
   snapshot.c
   strbuf.c

@@ -1,5 +1,5 @@
 # sil_run: the simulator's command, and sil_bench, its benchmark.
-add_library(sil_sim STATIC sim.c progress.c)
+add_library(sil_sim STATIC sim.c progress.c replay_watch.c)
 target_include_directories(sil_sim PUBLIC ${PROJECT_SOURCE_DIR}/sil)
 target_link_libraries(sil_sim PUBLIC firmware sil_world sil_camera sil_bus
                       sil_report sil_scenario m)

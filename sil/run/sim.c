@@ -14,6 +14,7 @@
 #include "fw.h"
 #include "report/report.h"
 #include "run/progress.h"
+#include "run/replay_watch.h"
 #include "sim.h"
 #include "world/world.h"
 
@@ -33,6 +34,7 @@ struct sim {
 	size_t guide_count, guide_capacity;
 	double last_guide_s;
 	struct report_traj *traj;
+	struct replay_watch *watch; /* states for replay.html, with out_dir */
 	uint32_t image_sequence;
 	double phase_wall_s[SIM_PHASE_COUNT];
 };
@@ -76,6 +78,7 @@ void sim_destroy(struct sim *s)
 	if (s == NULL)
 		return;
 	report_traj_destroy(s->traj);
+	replay_watch_destroy(s->watch);
 	sensor_bus_destroy(s->bus);
 	camera_rig_destroy(s->rig);
 	world_destroy(s->world);
@@ -111,6 +114,11 @@ struct sim *sim_create(const struct scenario *sc,
 	if (!s->fw || !s->noise || !s->lines || !s->was_guide ||
 	    !s->traj)
 		goto out_of_memory;
+	if (s->opt.out_dir != NULL) {
+		s->watch = replay_watch_create(s->robots, SIM_FIRMWARE_TICK_S);
+		if (s->watch == NULL)
+			goto out_of_memory;
+	}
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
 	if (s->opt.out_dir != NULL &&
@@ -256,6 +264,24 @@ static int sample_trajectories(struct sim *s, double t)
 	return report_traj_add_object(s->traj, t, o.x, o.y);
 }
 
+/* DIR/replay.html: the run to watch in a browser. */
+static int write_replay(struct sim *s, const struct sim_summary *sum,
+			char *err, size_t len)
+{
+	struct report_replay_info info;
+
+	info.scenario = s->sc->name;
+	info.seed = s->sc->sim.seed;
+	info.outcome = sum->outcome == SIM_REACHED_HOME ? "success" :
+		       sum->outcome == SIM_INTERRUPTED  ? "interrupted" :
+							  "time limit";
+	info.sim_time_s = sum->sim_time_s;
+	info.time_to_home_s = sum->time_to_home_s;
+	return report_replay_write(s->opt.out_dir, world_scene(s->world),
+				   s->traj, replay_watch_history(s->watch),
+				   &info, err, len);
+}
+
 /* Everything --out asks for, written whole. */
 static int write_outputs(struct sim *s, const struct sim_summary *sum,
 			 char *err, size_t len)
@@ -298,6 +324,8 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
 		goto out;
 	if (report_traj_write(s->traj, s->opt.out_dir, err, len) != 0)
+		goto out;
+	if (write_replay(s, sum, err, len) != 0)
 		goto out;
 	if (s->opt.snapshot_every_s > 0.0 &&
 	    report_overview_write(s->opt.out_dir, world_scene(s->world),
@@ -369,8 +397,13 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 			for (i = 0; i < s->robots; i++)
 				fw_step(&s->fw[i], sensor_bus_hal(s->bus, i));
 			charge(s, SIM_PHASE_FIRMWARE, &mark);
-			if (track_guides(s, t) != 0) {
-				snprintf(err, len, "out of memory for guides");
+			if (track_guides(s, t) != 0 ||
+			    (s->watch != NULL &&
+			     replay_watch_tick(s->watch,
+					       (uint32_t)(k / fw_every),
+					       s->fw, s->world) != 0)) {
+				snprintf(err, len, "out of memory for guides "
+					 "or states");
 				out->outcome = SIM_FAILED;
 				break;
 			}
