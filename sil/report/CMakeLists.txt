@@ -2,6 +2,8 @@
 # trajectories, PNG snapshots, replay.html), every file written whole.
 # API: report.h, replay.h.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+# Snapshots are drawn with cairo (shapes, anti-aliasing, text).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # The replay page is plain HTML/CSS/JS in replay/; this step builds it into
 # the library as C strings (replay_template.c), redone when a file changes.
@@ -42,4 +44,5 @@ target_include_directories(sil_report PUBLIC ${PROJECT_SOURCE_DIR}/sil
                                              ${PROJECT_SOURCE_DIR}/hal)
 # fsync(), fdopen() and friends are POSIX, hidden by -std=c11.
 target_compile_definitions(sil_report PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(sil_report PRIVATE PkgConfig::LIBPNG m)
+target_link_libraries(sil_report PUBLIC PkgConfig::CAIRO
+                      PRIVATE PkgConfig::LIBPNG m)

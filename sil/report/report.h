@@ -133,17 +133,23 @@ int report_traj_write(const struct report_traj *traj, const char *dir,
 /* ---- PNG snapshots ----------------------------------------------------- */
 
 /*
- * Snapshots are drawn top-down, y up, at 50 pixels per metre, less when the
- * arena plus a 0.1 m margin on each side would be wider or taller than
- * 1200 pixels, which is then the longer side. 8-bit RGB, no anti-aliasing,
- * no time chunk: the same scene always gives the same bytes. Colours:
+ * Snapshots are drawn top-down, y up, with cairo (anti-aliased), in the
+ * style of the thesis's figures 5.3-5.6: at 100 pixels per metre, more when
+ * the arena plus a 0.1 m margin on each side would be narrower than 800
+ * pixels (then exactly 800 wide), less when it would be wider or taller
+ * than 1600 pixels (then that is the longer side). Below the floor a strip
+ * shows the simulated time ("t = 754.5 s  (0:12:35)"), a scale bar (1, 2 or
+ * 5 x 10^k m) and a legend of the colours. Text is DejaVu Sans through
+ * fontconfig. 8-bit RGB, no time chunk: the same scene on the same machine
+ * always gives the same bytes. Colours (exact inside shapes):
  *   floor       (220, 220, 220)   walls and blocks  ( 80,  80,  80)
  *   Home        (220,  30,  30)   the object        ( 30,  80, 220)
  *   robot       ( 40, 170,  60)   guide             (255, 150,  20)
- *   guide ring  (170,  90,   0)   heading tick      ( 20,  20,  20)
- *   object path (  0,   0, 120)   outside the arena (255, 255, 255)
- * A robot is a disc (at least 3 px in radius) with a tick from its centre
- * along its heading; a guide (SCENE_ORANGE) is an orange disc inside a ring.
+ *   guide ring  (170,  90,   0)   heading tick, rim ( 20,  20,  20)
+ *   object path (  0,   0, 120)   outside, strip    (255, 255, 255)
+ * A robot is a disc in its shell colour (at least 4 px in radius) with a
+ * thin dark rim and a tick from its centre along its heading, beyond the
+ * rim; a guide (SCENE_ORANGE) is an orange disc inside a ring.
  */
 
 /* Longest name report_snapshot_name() can produce, with the NUL. */

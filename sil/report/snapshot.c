@@ -48,6 +48,17 @@ static int begin(struct raster *r, const char *dir, const struct scene *scene,
 	return 0;
 }
 
+/* Time, scale bar and legend, and the pixels out of cairo. */
+static int finish(struct raster *r, const struct scene *scene, bool overview,
+		  const char *name, char *err, size_t len)
+{
+	if (render_end(r, scene, overview) != 0) {
+		report_errf(err, len, "%s: %s", name, strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
 /* Encode r into dir/name, whole. */
 static int write_png(const char *dir, const char *name,
 		     const struct raster *r, char *err, size_t len)
@@ -76,7 +87,9 @@ int report_snapshot_write(const char *dir, const struct scene *scene,
 	if (begin(&r, dir, scene, name, err, len) != 0)
 		return -1;
 	render_bodies(&r, scene);
-	ret = write_png(dir, name, &r, err, len);
+	ret = finish(&r, scene, false, name, err, len);
+	if (ret == 0)
+		ret = write_png(dir, name, &r, err, len);
 	raster_free(&r);
 	return ret;
 }
@@ -100,7 +113,9 @@ int report_overview_write(const char *dir, const struct scene *scene,
 		render_path(&r, traj->object, traj->object_count);
 	render_bodies(&r, scene);
 	render_guide_marks(&r, guides, guide_count);
-	ret = write_png(dir, name, &r, err, len);
+	ret = finish(&r, scene, true, name, err, len);
+	if (ret == 0)
+		ret = write_png(dir, name, &r, err, len);
 	raster_free(&r);
 	return ret;
 }

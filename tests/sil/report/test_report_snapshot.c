@@ -52,10 +52,15 @@ static struct scene_cylinder test_robots[] = {
 };
 
 /*
- * A 4 m x 4 m arena: at 50 px/m with 0.1 m margins the image is 210 px
- * square and world (x, y) falls in pixel ((x + 0.1) * 50, 210 - (y + 0.1)
- * * 50).
+ * A 4 m x 4 m arena. With 0.1 m margins it is 4.2 m across, drawn 800 px
+ * wide (the least width), so 800 / 4.2 px per metre: world (x, y) falls in
+ * pixel ((x + 0.1) * S, 800 - (y + 0.1) * S), and the legend strip starts
+ * at row 800.
  */
+#define S (800.0 / 4.2)
+#define U(x) ((unsigned)(((x) + 0.1) * S))
+#define V(y) ((unsigned)(800 - ((y) + 0.1) * S))
+
 static struct scene test_scene(void)
 {
 	struct scene s = {
@@ -103,6 +108,24 @@ static void assert_pixel(const struct image *im, unsigned i, unsigned j,
 			 i, j, p[0], p[1], p[2], r, g, b);
 }
 
+/* Pixels of colour r, g, b in the rectangle [i0, i1) x [j0, j1). */
+static unsigned count_colour(const struct image *im, unsigned i0,
+			     unsigned j0, unsigned i1, unsigned j1, int r,
+			     int g, int b)
+{
+	unsigned i, j, n = 0;
+
+	for (j = j0; j < j1 && j < im->height; j++) {
+		for (i = i0; i < i1 && i < im->width; i++) {
+			const uint8_t *p = im->rgb + 3 * ((size_t)j *
+							  im->width + i);
+
+			n += p[0] == r && p[1] == g && p[2] == b;
+		}
+	}
+	return n;
+}
+
 static void test_snapshot_content(void **state)
 {
 	const char *dir = scratch_dir("content");
@@ -115,31 +138,40 @@ static void test_snapshot_content(void **state)
 	assert_string_equal(err, "");
 	assert_int_equal(count_entries(dir), 1);
 	im = read_png(path_in(dir, "snapshot_000012.png"));
-	assert_int_equal(im.width, 210);
-	assert_int_equal(im.height, 210);
+	assert_int_equal(im.width, 800);
+	/* The floor, then a strip of at least time and one legend row. */
+	assert_true(im.height >= 800 + 2 * 24);
 
-	assert_pixel(&im, 30, 180, HOME);    /* Home's centre (0.5, 0.5) */
-	assert_pixel(&im, 155, 80, OBJECT);  /* the object's (3, 2.5) */
-	assert_pixel(&im, 0, 0, OUTSIDE);    /* the margin */
-	assert_pixel(&im, 209, 209, OUTSIDE);
-	assert_pixel(&im, 50, 50, FLOOR);
-	assert_pixel(&im, 105, 30, WALL);    /* (2, 3.5) */
-	assert_pixel(&im, 190, 145, WALL);   /* (3.7, 1.2), on the diagonal */
-	assert_pixel(&im, 190, 165, FLOOR);  /* (3.7, 0.8), beside it */
+	assert_pixel(&im, U(0.5), V(0.5), HOME);
+	assert_pixel(&im, U(3.0), V(2.5), OBJECT);
+	assert_pixel(&im, 2, 2, OUTSIDE);            /* the margin */
+	assert_pixel(&im, 797, 797, OUTSIDE);
+	assert_pixel(&im, U(1.0), V(3.0), FLOOR);
+	assert_pixel(&im, U(2.0), V(3.5), WALL);
+	assert_pixel(&im, U(3.7), V(1.2), WALL);     /* on the diagonal */
+	assert_pixel(&im, U(3.7), V(0.8), FLOOR);    /* beside it */
 
-	/* The robot at (2, 1) = pixel (105, 155) heads along +x: its tick
-	 * sticks out on the right, not on the left. */
-	assert_pixel(&im, 104, 156, ROBOT);
-	assert_pixel(&im, 105, 155, TICK);
-	assert_pixel(&im, 108, 154, TICK);
-	assert_pixel(&im, 101, 154, FLOOR);
+	/* The robot at (2, 1), 12 px in radius, heads along +x: the tick
+	 * runs from its centre to the right, not to the left. */
+	assert_pixel(&im, U(2.0) - 6, V(1.0), ROBOT);
+	assert_pixel(&im, U(2.0) + 6, V(1.0), TICK);
+	assert_pixel(&im, U(2.0) + 13, V(1.0), TICK);  /* beyond the rim */
+	assert_pixel(&im, U(2.0) - 15, V(1.0), FLOOR);
 
-	/* The guide at (1.5, 2) = pixel (80, 105) heads along +y (up). */
-	assert_pixel(&im, 78, 106, GUIDE);
-	assert_pixel(&im, 85, 105, RING);
-	assert_pixel(&im, 80, 100, TICK);
-	assert_pixel(&im, 80, 107, GUIDE);   /* behind it: no tick */
-	assert_pixel(&im, 80, 109, FLOOR);   /* between disc and ring */
+	/* The guide at (1.5, 2) heads along +y (up), inside its ring. */
+	assert_pixel(&im, U(1.5) - 6, V(2.0), GUIDE);
+	assert_pixel(&im, U(1.5), V(2.0) - 8, TICK);
+	assert_pixel(&im, U(1.5), V(2.0) + 6, GUIDE);  /* behind: no tick */
+	assert_pixel(&im, U(1.5) + 15, V(2.0), RING);
+
+	/* The strip: text (black) in the time's place on the left, the
+	 * scale bar on the right, the legend's robot and guide below. */
+	assert_true(count_colour(&im, 0, 800, 300, 830, 0, 0, 0) > 50);
+	assert_true(count_colour(&im, 600, 800, 800, 830, 0, 0, 0) > 100);
+	assert_true(count_colour(&im, 0, 830, 800, im.height, ROBOT) > 20);
+	assert_true(count_colour(&im, 0, 830, 800, im.height, GUIDE) > 20);
+	/* No path in the legend of a snapshot (nothing drew one). */
+	assert_int_equal(count_colour(&im, 0, 800, 800, im.height, PATH), 0);
 	free(im.rgb);
 }
 
@@ -174,7 +206,7 @@ static void test_same_scene_same_bytes(void **state)
 	free(c);
 }
 
-/* A large arena is scaled down so that its longer side is 1200 px. */
+/* A large arena is scaled down so that its longer side is 1600 px. */
 static void test_size_cap(void **state)
 {
 	const char *dir = scratch_dir("cap");
@@ -188,8 +220,11 @@ static void test_size_cap(void **state)
 	s.time_s = 3599.6;
 	assert_int_equal(report_snapshot_write(dir, &s, err, sizeof(err)), 0);
 	im = read_png(path_in(dir, "snapshot_003600.png"));
-	assert_int_equal(im.width, 1200);
-	assert_int_equal(im.height, 803); /* 20.2 m * 1200 / 30.2 m, up */
+	assert_int_equal(im.width, 1600);
+	/* 20.2 m * 1600 / 30.2 m = 1070.2, up, then the strip. */
+	assert_true(im.height > 1071 + 2 * 24);
+	assert_pixel(&im, 800, 1070, OUTSIDE);      /* the bottom margin */
+	assert_pixel(&im, 800, 1071, WALL);         /* the strip's top rule */
 	free(im.rgb);
 }
 
@@ -216,17 +251,18 @@ static void test_overview(void **state)
 			 0);
 	assert_int_equal(count_entries(dir), 1);
 	im = read_png(path_in(dir, "overview.png"));
-	assert_int_equal(im.width, 210);
-	assert_int_equal(im.height, 210);
-	assert_pixel(&im, 85, 55, PATH);     /* (1.6, 3) */
-	assert_pixel(&im, 35, 55, PATH);     /* the start (0.6, 3) */
-	assert_pixel(&im, 135, 55, PATH);    /* the end (2.6, 3) */
-	assert_pixel(&im, 85, 58, FLOOR);
-	assert_pixel(&im, 140, 55, FLOOR);   /* not beyond the end */
-	assert_pixel(&im, 60, 155, RING);    /* guide mark at (1, 1) */
-	assert_pixel(&im, 55, 155, FLOOR);
-	assert_pixel(&im, 155, 80, OBJECT);  /* the final scene on top */
-	assert_pixel(&im, 30, 180, HOME);
+	assert_int_equal(im.width, 800);
+	assert_pixel(&im, U(1.6), V(3.0), PATH);
+	assert_pixel(&im, U(0.6) + 1, V(3.0), PATH);  /* the start */
+	assert_pixel(&im, U(2.6) - 1, V(3.0), PATH);  /* the end */
+	assert_pixel(&im, U(1.6), V(3.0) + 4, FLOOR);
+	assert_pixel(&im, U(2.6) + 4, V(3.0), FLOOR); /* not beyond the end */
+	assert_pixel(&im, U(1.0) + 15, V(1.0), RING); /* guide mark at (1, 1) */
+	assert_pixel(&im, U(1.0), V(1.0), FLOOR);
+	assert_pixel(&im, U(3.0), V(2.5), OBJECT);    /* the final scene on top */
+	assert_pixel(&im, U(0.5), V(0.5), HOME);
+	/* The overview's legend has the path. */
+	assert_true(count_colour(&im, 0, 830, 800, im.height, PATH) > 10);
 	free(im.rgb);
 
 	/* Without trajectory or guides it is just the scene. */
@@ -304,6 +340,7 @@ static void test_libpng_write_error(void **state)
 	assert_int_equal(setvbuf(fp, NULL, _IONBF, 0), 0);
 	assert_int_equal(render_begin(&r, &s), 0);
 	render_bodies(&r, &s);
+	assert_int_equal(render_end(&r, &s, false), 0);
 	assert_int_equal(png_file_write(fp, &r, err, sizeof(err)), -1);
 	assert_non_null(strstr(err, "libpng: Write Error"));
 	raster_free(&r);
