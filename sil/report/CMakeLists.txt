@@ -4,6 +4,8 @@
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 # Snapshots are drawn with cairo (shapes, anti-aliasing, text).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# run.gif, the animated summary of the snapshots (giflib has no .pc file).
+find_package(GIF REQUIRED)
 
 # The replay page is plain HTML/CSS/JS in replay/; this step builds it into
 # the library as C strings (replay_template.c), redone when a file changes.
@@ -23,6 +25,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(sil_report STATIC
+  animation.c
   atomic_file.c
   errmsg.c
   json.c
@@ -45,4 +48,4 @@ target_include_directories(sil_report PUBLIC ${PROJECT_SOURCE_DIR}/sil
 # fsync(), fdopen() and friends are POSIX, hidden by -std=c11.
 target_compile_definitions(sil_report PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(sil_report PUBLIC PkgConfig::CAIRO
-                      PRIVATE PkgConfig::LIBPNG m)
+                      PRIVATE PkgConfig::LIBPNG GIF::GIF m)

@@ -12,6 +12,7 @@
 #include "bus/sensor_bus.h"
 #include "camera/camera.h"
 #include "fw.h"
+#include "report/animation.h"
 #include "report/report.h"
 #include "run/progress.h"
 #include "run/replay_watch.h"
@@ -35,6 +36,7 @@ struct sim {
 	double last_guide_s;
 	struct report_traj *traj;
 	struct replay_watch *watch; /* states for replay.html, with out_dir */
+	struct report_animation *gif; /* run.gif, with snapshots */
 	uint32_t image_sequence;
 	double phase_wall_s[SIM_PHASE_COUNT];
 };
@@ -79,6 +81,7 @@ void sim_destroy(struct sim *s)
 		return;
 	report_traj_destroy(s->traj);
 	replay_watch_destroy(s->watch);
+	report_animation_discard(s->gif);
 	sensor_bus_destroy(s->bus);
 	camera_rig_destroy(s->rig);
 	world_destroy(s->world);
@@ -124,6 +127,11 @@ struct sim *sim_create(const struct scenario *sc,
 	if (s->opt.out_dir != NULL &&
 	    report_make_dir(s->opt.out_dir, err, len) != 0)
 		goto fail;
+	if (s->opt.out_dir != NULL && s->opt.snapshot_every_s > 0.0) {
+		s->gif = report_animation_open(s->opt.out_dir, err, len);
+		if (s->gif == NULL)
+			goto fail;
+	}
 	s->world = world_create(sc, err, len);
 	if (s->world == NULL)
 		goto fail;
@@ -327,6 +335,11 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		goto out;
 	if (write_replay(s, sum, err, len) != 0)
 		goto out;
+	rc = report_animation_commit(s->gif, err, len);
+	s->gif = NULL; /* committed or freed either way */
+	if (rc != 0)
+		goto out;
+	rc = -1;
 	if (s->opt.snapshot_every_s > 0.0 &&
 	    report_overview_write(s->opt.out_dir, world_scene(s->world),
 				  s->traj, s->guide_at, s->guide_count, err,
@@ -416,8 +429,11 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		}
 		if (snap_every > 0 && s->opt.out_dir != NULL &&
 		    k % snap_every == 0 &&
-		    report_snapshot_write(s->opt.out_dir, world_scene(s->world),
-					  err, len) != 0) {
+		    (report_snapshot_write(s->opt.out_dir,
+					   world_scene(s->world), err,
+					   len) != 0 ||
+		     report_animation_add(s->gif, world_scene(s->world), err,
+					  len) != 0)) {
 			out->outcome = SIM_FAILED;
 			break;
 		}

@@ -43,6 +43,7 @@ var lastWall = 0;
 var lastStateWrite = -1e9;
 var frames = 0;
 var bench = null;
+var loadMs = 0;          /* decoding the data, ms */
 
 /* ---- Failing clearly ------------------------------------------------- */
 
@@ -657,6 +658,7 @@ function publishState(list) {
 				 by: it.ev && it.ev.cause >= 0 ?
 				     n[it.ev.cause] : null };
 		}),
+		load_ms: +loadMs.toFixed(1),
 		bench: bench
 	});
 }
@@ -784,6 +786,9 @@ function runBench(n) {
 	for (i = 0; i < n; i++) {
 		now = run.end * i / n;
 		draw();
+		/* Canvas drawing is deferred: reading a pixel makes the
+		 * browser really paint this frame before the next. */
+		ctx.getImageData(0, 0, 1, 1);
 	}
 	ms = (performance.now() - t0) / n;
 	bench = { frames: n, ms_per_frame: +ms.toFixed(3),
@@ -839,7 +844,7 @@ function wire() {
 }
 
 function start() {
-	var el = $("replay-data"), d;
+	var el = $("replay-data"), d, t0 = performance.now();
 
 	if (!el) {
 		fail("the page has no run data block");
@@ -852,6 +857,7 @@ function start() {
 		fail(e.message);
 		return;
 	}
+	loadMs = performance.now() - t0;
 	d = run.d;
 	run.end = Math.max(run.times[run.times.length - 1], d.sim_time_s || 0);
 	document.title = d.scenario + " seed " + d.seed + " - sil_run replay";
