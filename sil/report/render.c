@@ -319,16 +319,18 @@ static int lay_out_legend(struct raster *r, cairo_t *cr, double width,
 
 	for (i = 0; i < LEGEND_COUNT; i++) {
 		const struct legend_item *it = &legend[i];
-		/* The same layout for snapshots and the overview: an
-		 * overview-only item leaves its place empty elsewhere. */
 		double w = SWATCH_PX + text_width(cr, it->label);
+
+		/* The strip is sized for the overview's longer legend. */
+		if (it->overview_only && !overview)
+			continue;
 
 		if (x > PAD_PX && x + w > width - PAD_PX) {
 			x = PAD_PX;
 			y += ROW_PX;
 			rows++;
 		}
-		if (draw && (overview || !it->overview_only)) {
+		if (draw) {
 			swatch(r, it->swatch, x + 9, y + ROW_PX / 2);
 			cairo_move_to(cr, x + SWATCH_PX, y + ROW_PX / 2 +
 				      FONT_PX * 0.35);

@@ -8,6 +8,7 @@
  *   #robot=3       follow robot 3        #speed=100   100x
  *   #play          start playing         #bench=200   time 200 frames
  *   #size=900x600  a canvas of that many CSS pixels, whatever the window
+ *   #zoom=3        three times closer (on the followed robot, if any)
  * joined with '&'. #replay-state always holds what the page shows, as JSON.
  */
 (function () {
@@ -290,6 +291,11 @@ function objectAt(s) {
 
 	return { x: p[a] + (s.f ? (p[b] - p[a]) * s.f : 0),
 		 y: p[a + 1] + (s.f ? (p[b + 1] - p[a + 1]) * s.f : 0) };
+}
+
+/* A tick's time, without float dust (897.4, not 897.4000000000001). */
+function tickTime(tick) {
+	return Math.round(tick * run.d.tick_s * 1e6) / 1e6;
 }
 
 function tickAt(t) {
@@ -654,7 +660,7 @@ function publishState(list) {
 				 yaw: wrapYaw(it.pose.yaw),
 				 state: it.ev ? n[it.ev.state] : null,
 				 guide: it.ev ? it.ev.guide : false,
-				 since: it.ev ? it.ev.tick * run.d.tick_s : null,
+				 since: it.ev ? tickTime(it.ev.tick) : null,
 				 by: it.ev && it.ev.cause >= 0 ?
 				     n[it.ev.cause] : null };
 		}),
@@ -752,6 +758,8 @@ function applyFragment() {
 			play = true;
 		else if (kv[0] === "bench")
 			benchFrames = parseInt(kv[1], 10) || 100;
+		else if (kv[0] === "zoom")
+			zoom = Math.min(50, Math.max(1, parseFloat(kv[1]) || 1));
 		else if (kv[0] === "size")
 			fixSize(kv[1]);
 	}
