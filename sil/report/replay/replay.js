@@ -480,24 +480,25 @@ function draw() {
 		2 * Math.PI);
 	ctx.fill();
 	/* Rings first, then shells, then headings: a neighbour's ring never
-	 * covers a shell. */
+	 * covers a shell. One path per colour: with hundreds of robots the
+	 * number of strokes and fills is what a frame costs. */
 	ctx.lineWidth = Math.max(2, r * 0.45);
-	for (i = 0; i < list.length; i++) {
-		if (!list[i].ev)
-			continue;
-		ctx.strokeStyle = run.colours[list[i].ev.state];
-		ctx.beginPath();
-		ctx.arc(px(list[i].pose.x), py(list[i].pose.y),
-			r + ctx.lineWidth / 2, 0, 2 * Math.PI);
-		ctx.stroke();
-	}
-	for (i = 0; i < list.length; i++) {
-		ctx.fillStyle = guideNow[i] ? SHELL_ORANGE : SHELL_GREEN;
-		ctx.beginPath();
-		ctx.arc(px(list[i].pose.x), py(list[i].pose.y), r, 0,
-			2 * Math.PI);
-		ctx.fill();
-	}
+	batch(list, function (it) {
+		return it.ev ? run.colours[it.ev.state] : null;
+	}, function (it) {
+		var x = px(it.pose.x), y = py(it.pose.y);
+
+		ctx.moveTo(x + r + ctx.lineWidth / 2, y);
+		ctx.arc(x, y, r + ctx.lineWidth / 2, 0, 2 * Math.PI);
+	}, false);
+	batch(list, function (it, i) {
+		return guideNow[i] ? SHELL_ORANGE : SHELL_GREEN;
+	}, function (it) {
+		var x = px(it.pose.x), y = py(it.pose.y);
+
+		ctx.moveTo(x + r, y);
+		ctx.arc(x, y, r, 0, 2 * Math.PI);
+	}, true);
 	ctx.strokeStyle = "rgb(20,20,20)";
 	ctx.lineWidth = Math.max(1.2, r * 0.25);
 	ctx.beginPath();
@@ -515,6 +516,36 @@ function draw() {
 	drawClock(t, tick);
 	frames++;
 	return list;
+}
+
+/* Draw every item of list in one path per colour (key(item) gives it, or
+ * null for none), filled or stroked. */
+function batch(list, key, shape, fill) {
+	var groups = {}, order = [], i, k, g;
+
+	for (i = 0; i < list.length; i++) {
+		k = key(list[i], i);
+		if (k === null)
+			continue;
+		if (!groups[k]) {
+			groups[k] = [];
+			order.push(k);
+		}
+		groups[k].push(list[i]);
+	}
+	for (k = 0; k < order.length; k++) {
+		g = groups[order[k]];
+		ctx.beginPath();
+		for (i = 0; i < g.length; i++)
+			shape(g[i]);
+		if (fill) {
+			ctx.fillStyle = order[k];
+			ctx.fill();
+		} else {
+			ctx.strokeStyle = order[k];
+			ctx.stroke();
+		}
+	}
 }
 
 function drawFollowedPath(rb, s) {

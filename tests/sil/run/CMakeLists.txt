@@ -24,7 +24,7 @@ add_test(NAME sil_run_is_deterministic COMMAND ${CMAKE_COMMAND}
 # A short full run of exp1 that reaches Home (exit 0), with every output.
 add_test(NAME sil_run_exp1_reaches_home COMMAND ${CMAKE_COMMAND}
          -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--seed|1|--quiet|--out|${work}/exp1|--snapshot-every|60
-         -DRC=0 -DOUT=success -DFILES=${work}/exp1/result.json|${work}/exp1/object.csv|${work}/exp1/robot_0.csv|${work}/exp1/overview.png
+         -DRC=0 -DOUT=success -DFILES=${work}/exp1/result.json|${work}/exp1/object.csv|${work}/exp1/robot_0.csv|${work}/exp1/overview.png|${work}/exp1/replay.html|${work}/exp1/run.gif
          -P ${check})
 set_tests_properties(sil_run_exp1_reaches_home sil_run_is_deterministic PROPERTIES
                      LABELS no-sanitize TIMEOUT 600)
