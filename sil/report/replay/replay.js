@@ -45,6 +45,8 @@ var lastStateWrite = -1e9;
 var frames = 0;
 var bench = null;
 var loadMs = 0;          /* decoding the data, ms */
+var fps = null;          /* frames a second while playing, last second */
+var fpsFrames = 0, fpsStart = 0;
 
 /* ---- Failing clearly ------------------------------------------------- */
 
@@ -596,7 +598,8 @@ function drawClock(t, tick) {
 	ctx.fillStyle = "#000";
 	ctx.fillText(text, view.w - 234, 22);
 	$("clock").textContent = text + "   tick " + tick + " / " +
-		tickAt(run.end) + "   " + speed + "x";
+		tickAt(run.end) + "   " + speed + "x" +
+		(playing && fps !== null ? "   " + fps.toFixed(0) + " fps" : "");
 }
 
 /* ---- Side panel and the page's state --------------------------------- */
@@ -696,6 +699,7 @@ function publishState(list) {
 				     n[it.ev.cause] : null };
 		}),
 		load_ms: +loadMs.toFixed(1),
+		fps: fps === null ? null : +fps.toFixed(1),
 		bench: bench
 	});
 }
@@ -726,6 +730,10 @@ function setPlaying(on) {
 	$("play").innerHTML = playing ? "&#10074;&#10074; pause" :
 				       "&#9654; play";
 	lastWall = performance.now();
+	fpsStart = 0;
+	fpsFrames = 0;
+	if (!playing)
+		fps = null;
 	if (playing)
 		requestAnimationFrame(frame);
 	render(true);
@@ -737,6 +745,12 @@ function frame(wall) {
 	now = Math.min(now + Math.max(0, wall - lastWall) / 1000 * speed,
 		       run.end);
 	lastWall = wall;
+	fpsFrames++;
+	if (wall - fpsStart >= 1000) {
+		fps = fpsStart ? fpsFrames * 1000 / (wall - fpsStart) : null;
+		fpsFrames = 0;
+		fpsStart = wall;
+	}
 	if (now >= run.end) {
 		setPlaying(false);
 		return;
