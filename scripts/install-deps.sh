@@ -4,7 +4,8 @@
 set -eu
 
 packages="cmake make gcc pkg-config libode-dev libyaml-dev liblcm-dev liblcm-bin
-libglib2.0-dev libcmocka-dev libosmesa6-dev libpng-dev libcairo2-dev fonts-dejavu-core
+libglib2.0-dev libcmocka-dev libosmesa6-dev libpng-dev libcairo2-dev libgif-dev
+fonts-dejavu-core
 gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user-static
 chromium"
 
