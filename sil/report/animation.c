@@ -56,9 +56,9 @@ static void make_palette(GifColorType *p)
 	/* The rest: greys between the cube's, for text edges. */
 	for (k = 0; i < 256; k++, i++) {
 		int v = 8 + k * 8;
+		GifByteType grey = (GifByteType)(v > 255 ? 255 : v);
 
-		p[i].Red = p[i].Green = p[i].Blue = (GifByteType)(v > 255 ? 255 :
-								  v);
+		p[i].Red = p[i].Green = p[i].Blue = grey;
 	}
 }
 
@@ -79,9 +79,15 @@ static int nearest(const GifColorType *p, int r, int g, int b)
 	return at;
 }
 
+/* The centre of 5-bit level k on the 8-bit scale. */
+static int level(int k)
+{
+	return (k << (8 - LUT_BITS)) + (1 << (7 - LUT_BITS));
+}
+
 static int make_lut(struct report_animation *a)
 {
-	int n = 1 << LUT_BITS, r, g, b, half = 1 << (7 - LUT_BITS);
+	int n = 1 << LUT_BITS, r, g, b;
 
 	a->lut = malloc((size_t)n * n * n);
 	if (!a->lut)
@@ -90,9 +96,8 @@ static int make_lut(struct report_animation *a)
 		for (g = 0; g < n; g++)
 			for (b = 0; b < n; b++)
 				a->lut[(r * n + g) * n + b] = (uint8_t)nearest(
-					a->palette, (r << (8 - LUT_BITS)) + half,
-					(g << (8 - LUT_BITS)) + half,
-					(b << (8 - LUT_BITS)) + half);
+					a->palette, level(r), level(g),
+					level(b));
 	return 0;
 }
 

@@ -39,7 +39,8 @@ var speed = 10;
 var follow = -1;         /* robot followed, or -1 */
 var zoom = 1;            /* 1: the whole arena fits */
 var centre = null;       /* world point at the view's centre when zoomed */
-var view = { ox: 0, oy: 0, scale: 1 }; /* px = ox + x * scale, py = oy - y * scale */
+/* px = ox + x * scale, py = oy - y * scale */
+var view = { ox: 0, oy: 0, scale: 1 };
 var lastWall = 0;
 var lastStateWrite = -1e9;
 var frames = 0;

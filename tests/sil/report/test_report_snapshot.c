@@ -259,7 +259,7 @@ static void test_overview(void **state)
 	assert_pixel(&im, U(2.6) + 4, V(3.0), FLOOR); /* not beyond the end */
 	assert_pixel(&im, U(1.0) + 15, V(1.0), RING); /* guide mark at (1, 1) */
 	assert_pixel(&im, U(1.0), V(1.0), FLOOR);
-	assert_pixel(&im, U(3.0), V(2.5), OBJECT);    /* the final scene on top */
+	assert_pixel(&im, U(3.0), V(2.5), OBJECT);   /* the scene on top */
 	assert_pixel(&im, U(0.5), V(0.5), HOME);
 	/* The overview's legend has the path. */
 	assert_true(count_colour(&im, 0, 830, 800, im.height, PATH) > 10);
