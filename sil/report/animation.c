@@ -19,10 +19,9 @@
 
 /* The snapshot colours (render.c, report.h), kept exact. */
 static const struct rgb exact[] = {
-	{ 255, 255, 255 }, { 220, 220, 220 }, { 80, 80, 80 },
-	{ 220, 30, 30 },   { 30, 80, 220 },   { 40, 170, 60 },
-	{ 255, 150, 20 },  { 170, 90, 0 },    { 20, 20, 20 },
-	{ 0, 0, 120 },     { 0, 0, 0 },
+	{ 255, 255, 255 }, { 220, 220, 220 }, { 80, 80, 80 },   { 220, 30, 30 },
+	{ 30, 80, 220 },   { 40, 170, 60 },   { 255, 150, 20 }, { 170, 90, 0 },
+	{ 20, 20, 20 },    { 0, 0, 120 },     { 0, 0, 0 },
 };
 
 #define EXACT_COUNT (sizeof(exact) / sizeof(exact[0]))
@@ -33,7 +32,7 @@ struct report_animation {
 	int width, height;
 	size_t frames;
 	GifColorType palette[256];
-	uint8_t *lut;    /* nearest palette entry per 5-bit colour */
+	uint8_t *lut; /* nearest palette entry per 5-bit colour */
 	GifPixelType *line;
 };
 
@@ -95,9 +94,9 @@ static int make_lut(struct report_animation *a)
 	for (r = 0; r < n; r++)
 		for (g = 0; g < n; g++)
 			for (b = 0; b < n; b++)
-				a->lut[(r * n + g) * n + b] = (uint8_t)nearest(
-					a->palette, level(r), level(g),
-					level(b));
+				a->lut[(r * n + g) * n + b] =
+					(uint8_t)nearest(a->palette, level(r),
+							 level(g), level(b));
 	return 0;
 }
 
@@ -145,8 +144,7 @@ struct report_animation *report_animation_open(const char *dir, char *err,
 	return a;
 }
 
-static int fail_gif(struct report_animation *a, int code, char *err,
-		    size_t len)
+static int fail_gif(struct report_animation *a, int code, char *err, size_t len)
 {
 	report_errf(err, len, "%s: giflib: %s", a->file.path,
 		    GifErrorString(code));
@@ -206,8 +204,8 @@ static int put_frame(struct report_animation *a, const struct raster *r,
 		const uint8_t *row = r->pixels + (size_t)j * a->width * 3;
 
 		for (i = 0; i < a->width; i++)
-			a->line[i] = (GifPixelType)palette_index(a,
-								 row + 3 * i);
+			a->line[i] =
+				(GifPixelType)palette_index(a, row + 3 * i);
 		if (EGifPutLine(a->gif, a->line, a->width) == GIF_ERROR)
 			return fail_gif(a, a->gif->Error, err, len);
 	}
@@ -226,8 +224,9 @@ int report_animation_add(struct report_animation *a, const struct scene *scene,
 		return -1;
 	}
 	if (render_begin(&r, scene) != 0) {
-		report_errf(err, len, "run.gif: %s", errno == EINVAL ?
-			    "arena size not positive" : strerror(errno));
+		report_errf(err, len, "run.gif: %s",
+			    errno == EINVAL ? "arena size not positive" :
+					      strerror(errno));
 		return -1;
 	}
 	render_bodies(&r, scene);
@@ -262,8 +261,7 @@ static void free_animation(struct report_animation *a)
 	free(a);
 }
 
-int report_animation_commit(struct report_animation *a, char *err,
-			    size_t len)
+int report_animation_commit(struct report_animation *a, char *err, size_t len)
 {
 	int code = 0, ret;
 

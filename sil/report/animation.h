@@ -32,8 +32,7 @@ int report_animation_add(struct report_animation *a, const struct scene *scene,
 
 /* Finish the GIF, rename it over dir/run.gif and free a. With no frame
  * added nothing is written (0). a may be NULL (0). */
-int report_animation_commit(struct report_animation *a, char *err,
-			    size_t len);
+int report_animation_commit(struct report_animation *a, char *err, size_t len);
 
 /* Drop the temporary file and free a (NULL is fine). */
 void report_animation_discard(struct report_animation *a);

@@ -87,8 +87,10 @@ int raster_finish(struct raster *r)
 	data = cairo_image_surface_get_data(r->surface);
 	stride = cairo_image_surface_get_stride(r->surface);
 	for (j = 0; j < r->height; j++) {
-		const uint32_t *row = (const uint32_t *)(const void *)
-				      (data + (size_t)j * (size_t)stride);
+		const uint32_t *row =
+			(const uint32_t *)(const void *)(data +
+							 (size_t)j *
+								 (size_t)stride);
 		uint8_t *out = r->pixels + (size_t)j * (size_t)r->width * 3;
 
 		/* RGB24: one native-endian word per pixel, 0x00RRGGBB. */

@@ -20,13 +20,13 @@ struct rgb {
 };
 
 struct raster {
-	int width, height;         /* the whole image */
-	int map_height;            /* rows of the floor; the legend below */
+	int width, height; /* the whole image */
+	int map_height;    /* rows of the floor; the legend below */
 	double px_per_m;
 	double origin_x, origin_y; /* world point at the map's bottom left */
 	cairo_surface_t *surface;
 	cairo_t *cr;
-	uint8_t *pixels;           /* width * height * 3 bytes, rows top down,
+	uint8_t *pixels; /* width * height * 3 bytes, rows top down,
 				      filled by raster_finish() */
 };
 

@@ -13,13 +13,13 @@
 #include "scenario/scenario.h"
 
 #define PX_PER_M 100.0
-#define MIN_WIDTH_PX 800.0   /* readable: legend and robots */
+#define MIN_WIDTH_PX 800.0 /* readable: legend and robots */
 #define MAX_SIDE_PX 1600.0
 #define MARGIN_M 0.1
 #define MIN_ROBOT_RADIUS_PX 4.0
 #define RING_GAP_PX 1.5
 #define RING_WIDTH_PX 2.0
-#define TICK_BEYOND_PX 3.0  /* the heading tick sticks out of the disc */
+#define TICK_BEYOND_PX 3.0 /* the heading tick sticks out of the disc */
 #define PATH_WIDTH_PX 2.0
 #define FONT "DejaVu Sans"
 #define FONT_PX 15.0
@@ -39,8 +39,15 @@ static const struct rgb tick_rgb = { 20, 20, 20 };
 static const struct rgb path_rgb = { 0, 0, 120 };
 static const struct rgb text_rgb = { 0, 0, 0 };
 
-enum swatch { SW_ROBOT, SW_GUIDE, SW_PLACE, SW_OBJECT, SW_PATH, SW_HOME,
-	      SW_WALL };
+enum swatch {
+	SW_ROBOT,
+	SW_GUIDE,
+	SW_PLACE,
+	SW_OBJECT,
+	SW_PATH,
+	SW_HOME,
+	SW_WALL
+};
 
 struct legend_item {
 	enum swatch swatch;
@@ -87,8 +94,8 @@ static int lay_out_legend(struct raster *r, cairo_t *cr, double width,
 
 static int legend_rows(double width)
 {
-	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1,
-							1);
+	cairo_surface_t *s =
+		cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
 	cairo_t *cr = cairo_create(s);
 	int rows;
 
@@ -332,8 +339,8 @@ static int lay_out_legend(struct raster *r, cairo_t *cr, double width,
 		}
 		if (draw) {
 			swatch(r, it->swatch, x + 9, y + ROW_PX / 2);
-			cairo_move_to(cr, x + SWATCH_PX, y + ROW_PX / 2 +
-				      FONT_PX * 0.35);
+			cairo_move_to(cr, x + SWATCH_PX,
+				      y + ROW_PX / 2 + FONT_PX * 0.35);
 			raster_set_colour(r, text_rgb);
 			cairo_show_text(cr, it->label);
 		}
@@ -345,8 +352,9 @@ static int lay_out_legend(struct raster *r, cairo_t *cr, double width,
 /* The longest of 1, 2, 5 x 10^k m that fits in a fifth of the width. */
 static double scale_bar_m(const struct raster *r)
 {
-	static const double steps[] = { 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50,
-					 100 };
+	static const double steps[] = {
+		0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100
+	};
 	double best = steps[0];
 	size_t i;
 

@@ -333,8 +333,9 @@ static void encode_times(struct strbuf *b, const struct report_traj *traj)
 
 	for (i = 0; i < traj->object_count; i++) {
 		double t = traj->object[i].t;
-		int64_t ms = isfinite(t) && t > 0 ? llround(fmin(t, 1e12) *
-							    1000.0) : 0;
+		int64_t ms = isfinite(t) && t > 0 ?
+				     llround(fmin(t, 1e12) * 1000.0) :
+				     0;
 
 		put_varint(b, ms >= last ? (uint64_t)(ms - last) : 0);
 		if (ms > last)
@@ -533,8 +534,10 @@ int report_replay_write(const char *dir, const struct scene *scene,
 	}
 	if (traj->robot_count != rp->robot_count ||
 	    scene->robot_count != rp->robot_count || !same_times(traj)) {
-		report_errf(err, len, "%s: robots or their sample times "
-			    "differ between inputs", name);
+		report_errf(err, len,
+			    "%s: robots or their sample times "
+			    "differ between inputs",
+			    name);
 		return -1;
 	}
 	json_init(&w, &json);
@@ -553,8 +556,10 @@ int report_replay_write(const char *dir, const struct scene *scene,
 	    !(tpl = put_until(f.fp, tpl, "/*@REPLAY_JS@*/")) ||
 	    fputs(report_replay_js, f.fp) < 0 || fputs(tpl, f.fp) < 0) {
 		report_file_discard(&f);
-		report_errf(err, len, "%s: the built-in page template lacks "
-			    "a marker or could not be written", name);
+		report_errf(err, len,
+			    "%s: the built-in page template lacks "
+			    "a marker or could not be written",
+			    name);
 		goto out;
 	}
 	ret = report_file_commit(&f, err, len);

@@ -49,7 +49,7 @@ int report_replay_note(struct report_replay *rp, size_t robot, uint32_t tick,
 
 /* How the run ended, for the page's title line. Strings borrowed. */
 struct report_replay_info {
-	const char *scenario;  /* the scenario's name */
+	const char *scenario; /* the scenario's name */
 	uint32_t seed;
 	const char *outcome;   /* "success", "time limit", "interrupted" */
 	double sim_time_s;     /* when the run stopped */

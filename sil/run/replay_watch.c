@@ -46,8 +46,7 @@ void replay_watch_destroy(struct replay_watch *w)
 /* "obp: timeout": the table's name and the event of rec's last
  * transition. */
 static const char *describe(const struct fsm_table *table,
-			    const struct fsm_record *rec, char *buf,
-			    size_t len)
+			    const struct fsm_record *rec, char *buf, size_t len)
 {
 	const struct fsm_transition *t;
 
@@ -100,8 +99,8 @@ int replay_watch_tick(struct replay_watch *w, uint32_t tick,
 		if (guide)
 			p = world_robot_pose(world, i);
 		if (report_replay_note(w->history, i, tick,
-				       fw_state_name(&fw[i]), cause, guide,
-				       p.x, p.y) != 0)
+				       fw_state_name(&fw[i]), cause, guide, p.x,
+				       p.y) != 0)
 			return -1;
 	}
 	return 0;

@@ -78,8 +78,8 @@ static void test_frames(void **state)
 		/* giflib keeps the screen's extensions apart. */
 		for (i = 0; i < gif->ExtensionBlockCount; i++)
 			if (gif->ExtensionBlocks[i].ByteCount == 11 &&
-			    memcmp(gif->ExtensionBlocks[i].Bytes,
-				   "NETSCAPE2.0", 11) == 0)
+			    memcmp(gif->ExtensionBlocks[i].Bytes, "NETSCAPE2.0",
+				   11) == 0)
 				loops = 1;
 	}
 	assert_true(loops);

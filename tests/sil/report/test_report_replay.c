@@ -42,9 +42,8 @@ static struct scene test_scene(void)
 	return s;
 }
 
-static const struct report_replay_info info = {
-	"unit</script>", 7, "time limit", 1.0, -1.0
-};
+static const struct report_replay_info info = { "unit</script>", 7,
+						"time limit", 1.0, -1.0 };
 
 /* replay.html of one robot with the given history; its text, malloc()ed. */
 static char *write_page(const char *dir, struct report_traj *traj,
@@ -73,11 +72,14 @@ static void test_page_holds_the_data(void **state)
 	assert_non_null(rp);
 	/* Standing at the origin, 1 mm to the right, standing there. */
 	assert_int_equal(report_traj_add_robot(traj, 0, 0.0, 0, 0, 0, "a",
-					       false), 0);
+					       false),
+			 0);
 	assert_int_equal(report_traj_add_robot(traj, 0, 0.5, 0.001, 0, 0, "a",
-					       false), 0);
+					       false),
+			 0);
 	assert_int_equal(report_traj_add_robot(traj, 0, 1.0, 0.001, 0, 0, "a",
-					       false), 0);
+					       false),
+			 0);
 	assert_int_equal(report_traj_add_object(traj, 0.0, 3, 2.5), 0);
 	assert_int_equal(report_traj_add_object(traj, 0.5, 3, 2.5), 0);
 	assert_int_equal(report_traj_add_object(traj, 1.0, 3, 2.5), 0);
@@ -86,8 +88,8 @@ static void test_page_holds_the_data(void **state)
 			 0);
 	assert_int_equal(report_replay_note(rp, 0, 1, "a", NULL, false, 0, 0),
 			 0);
-	assert_int_equal(report_replay_note(rp, 0, 3, "b", "m: go", false, 0,
-					    0), 0);
+	assert_int_equal(report_replay_note(rp, 0, 3, "b", "m: go", false, 0, 0),
+			 0);
 	page = write_page(dir, traj, rp);
 	assert_non_null(page);
 
@@ -134,17 +136,19 @@ static void test_only_changes_are_kept(void **state)
 	assert_int_equal(report_replay_note(rp, 0, 2, "a", NULL, false, 0, 0),
 			 0);
 	assert_int_equal(report_replay_note(rp, 0, 5, "a", NULL, true, 1.5,
-					    -0.25), 0);
+					    -0.25),
+			 0);
 	/* A transition back into the same state is an event too. */
 	assert_int_equal(report_replay_note(rp, 0, 6, "a", "m: again", true,
-					    1.5, -0.25), 0);
+					    1.5, -0.25),
+			 0);
 	/* Ticks never go back. */
 	assert_int_equal(report_replay_note(rp, 0, 4, "b", NULL, true, 0, 0),
 			 -1);
 	assert_int_equal(report_replay_note(rp, 1, 7, "b", NULL, true, 0, 0),
 			 -1);
-	assert_int_equal(report_traj_add_robot(traj, 0, 0, 0, 0, 0, "a",
-					       false), 0);
+	assert_int_equal(report_traj_add_robot(traj, 0, 0, 0, 0, 0, "a", false),
+			 0);
 	assert_int_equal(report_traj_add_object(traj, 0, 0, 0), 0);
 	page = write_page(dir, traj, rp);
 	/* 00 00 00 | +5: 05, code 0 << 2 | guide 2 | pose 1 = 03, cause 00,
@@ -167,26 +171,31 @@ static void test_errors(void **state)
 
 	(void)state;
 	assert_null(report_replay_create(1, 0));
-	assert_int_equal(report_replay_note(NULL, 0, 0, "a", NULL, false, 0,
-					    0), -1);
+	assert_int_equal(report_replay_note(NULL, 0, 0, "a", NULL, false, 0, 0),
+			 -1);
 	/* Robot counts that differ. */
 	assert_int_equal(report_replay_write(dir, &s, two, rp, &info, err,
-					     sizeof(err)), -1);
+					     sizeof(err)),
+			 -1);
 	assert_non_null(strstr(err, "replay.html"));
 	/* A robot sampled at other times than the object. */
 	assert_int_equal(report_traj_add_robot(traj, 0, 0.5, 0, 0, 0, "a",
-					       false), 0);
+					       false),
+			 0);
 	assert_int_equal(report_traj_add_object(traj, 0.0, 0, 0), 0);
 	assert_int_equal(report_replay_write(dir, &s, traj, rp, &info, err,
-					     sizeof(err)), -1);
+					     sizeof(err)),
+			 -1);
 	assert_int_equal(report_replay_write(dir, NULL, traj, rp, &info, err,
-					     sizeof(err)), -1);
+					     sizeof(err)),
+			 -1);
 	assert_int_equal(count_entries(dir), 0);
 	/* A folder that is not there. */
 	report_traj_destroy(traj);
 	traj = report_traj_create(1);
 	assert_int_equal(report_replay_write(path_in(dir, "absent"), &s, traj,
-					     rp, &info, err, sizeof(err)), -1);
+					     rp, &info, err, sizeof(err)),
+			 -1);
 	assert_non_null(strstr(err, "No such file or directory"));
 	report_traj_destroy(traj);
 	report_traj_destroy(two);

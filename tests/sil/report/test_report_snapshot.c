@@ -42,8 +42,8 @@ struct image {
 };
 
 static const struct scene_box test_boxes[] = {
-	{ 2.0, 3.5, 1.0, 0.1, 0.2, 0 },        /* a straight wall */
-	{ 3.5, 1.0, 0.6, 0.1, 0.2, PI / 4 },   /* a diagonal one */
+	{ 2.0, 3.5, 1.0, 0.1, 0.2, 0 },      /* a straight wall */
+	{ 3.5, 1.0, 0.6, 0.1, 0.2, PI / 4 }, /* a diagonal one */
 };
 
 static struct scene_cylinder test_robots[] = {
@@ -96,29 +96,28 @@ static struct image read_png(const char *path)
 	return im;
 }
 
-static void assert_pixel(const struct image *im, unsigned i, unsigned j,
-			 int r, int g, int b)
+static void assert_pixel(const struct image *im, unsigned i, unsigned j, int r,
+			 int g, int b)
 {
 	const uint8_t *p;
 
 	assert_true(i < im->width && j < im->height);
 	p = im->rgb + 3 * ((size_t)j * im->width + i);
 	if (p[0] != r || p[1] != g || p[2] != b)
-		fail_msg("pixel (%u, %u) is (%d, %d, %d), not (%d, %d, %d)",
-			 i, j, p[0], p[1], p[2], r, g, b);
+		fail_msg("pixel (%u, %u) is (%d, %d, %d), not (%d, %d, %d)", i,
+			 j, p[0], p[1], p[2], r, g, b);
 }
 
 /* Pixels of colour r, g, b in the rectangle [i0, i1) x [j0, j1). */
-static unsigned count_colour(const struct image *im, unsigned i0,
-			     unsigned j0, unsigned i1, unsigned j1, int r,
-			     int g, int b)
+static unsigned count_colour(const struct image *im, unsigned i0, unsigned j0,
+			     unsigned i1, unsigned j1, int r, int g, int b)
 {
 	unsigned i, j, n = 0;
 
 	for (j = j0; j < j1 && j < im->height; j++) {
 		for (i = i0; i < i1 && i < im->width; i++) {
-			const uint8_t *p = im->rgb + 3 * ((size_t)j *
-							  im->width + i);
+			const uint8_t *p = im->rgb +
+					   3 * ((size_t)j * im->width + i);
 
 			n += p[0] == r && p[1] == g && p[2] == b;
 		}
@@ -144,24 +143,24 @@ static void test_snapshot_content(void **state)
 
 	assert_pixel(&im, U(0.5), V(0.5), HOME);
 	assert_pixel(&im, U(3.0), V(2.5), OBJECT);
-	assert_pixel(&im, 2, 2, OUTSIDE);            /* the margin */
+	assert_pixel(&im, 2, 2, OUTSIDE); /* the margin */
 	assert_pixel(&im, 797, 797, OUTSIDE);
 	assert_pixel(&im, U(1.0), V(3.0), FLOOR);
 	assert_pixel(&im, U(2.0), V(3.5), WALL);
-	assert_pixel(&im, U(3.7), V(1.2), WALL);     /* on the diagonal */
-	assert_pixel(&im, U(3.7), V(0.8), FLOOR);    /* beside it */
+	assert_pixel(&im, U(3.7), V(1.2), WALL);  /* on the diagonal */
+	assert_pixel(&im, U(3.7), V(0.8), FLOOR); /* beside it */
 
 	/* The robot at (2, 1), 12 px in radius, heads along +x: the tick
 	 * runs from its centre to the right, not to the left. */
 	assert_pixel(&im, U(2.0) - 6, V(1.0), ROBOT);
 	assert_pixel(&im, U(2.0) + 6, V(1.0), TICK);
-	assert_pixel(&im, U(2.0) + 13, V(1.0), TICK);  /* beyond the rim */
+	assert_pixel(&im, U(2.0) + 13, V(1.0), TICK); /* beyond the rim */
 	assert_pixel(&im, U(2.0) - 15, V(1.0), FLOOR);
 
 	/* The guide at (1.5, 2) heads along +y (up), inside its ring. */
 	assert_pixel(&im, U(1.5) - 6, V(2.0), GUIDE);
 	assert_pixel(&im, U(1.5), V(2.0) - 8, TICK);
-	assert_pixel(&im, U(1.5), V(2.0) + 6, GUIDE);  /* behind: no tick */
+	assert_pixel(&im, U(1.5), V(2.0) + 6, GUIDE); /* behind: no tick */
 	assert_pixel(&im, U(1.5) + 15, V(2.0), RING);
 
 	/* The strip: text (black) in the time's place on the left, the
@@ -223,8 +222,8 @@ static void test_size_cap(void **state)
 	assert_int_equal(im.width, 1600);
 	/* 20.2 m * 1600 / 30.2 m = 1070.2, up, then the strip. */
 	assert_true(im.height > 1071 + 2 * 24);
-	assert_pixel(&im, 800, 1070, OUTSIDE);      /* the bottom margin */
-	assert_pixel(&im, 800, 1071, WALL);         /* the strip's top rule */
+	assert_pixel(&im, 800, 1070, OUTSIDE); /* the bottom margin */
+	assert_pixel(&im, 800, 1071, WALL);    /* the strip's top rule */
 	free(im.rgb);
 }
 
@@ -253,13 +252,13 @@ static void test_overview(void **state)
 	im = read_png(path_in(dir, "overview.png"));
 	assert_int_equal(im.width, 800);
 	assert_pixel(&im, U(1.6), V(3.0), PATH);
-	assert_pixel(&im, U(0.6) + 1, V(3.0), PATH);  /* the start */
-	assert_pixel(&im, U(2.6) - 1, V(3.0), PATH);  /* the end */
+	assert_pixel(&im, U(0.6) + 1, V(3.0), PATH); /* the start */
+	assert_pixel(&im, U(2.6) - 1, V(3.0), PATH); /* the end */
 	assert_pixel(&im, U(1.6), V(3.0) + 4, FLOOR);
 	assert_pixel(&im, U(2.6) + 4, V(3.0), FLOOR); /* not beyond the end */
 	assert_pixel(&im, U(1.0) + 15, V(1.0), RING); /* guide mark at (1, 1) */
 	assert_pixel(&im, U(1.0), V(1.0), FLOOR);
-	assert_pixel(&im, U(3.0), V(2.5), OBJECT);   /* the scene on top */
+	assert_pixel(&im, U(3.0), V(2.5), OBJECT); /* the scene on top */
 	assert_pixel(&im, U(0.5), V(0.5), HOME);
 	/* The overview's legend has the path. */
 	assert_true(count_colour(&im, 0, 830, 800, im.height, PATH) > 10);
