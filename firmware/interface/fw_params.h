@@ -68,7 +68,12 @@ struct fw_params {
 	uint8_t abandon_on_any_robot; /* 1: thesis's strict rule (any robot
 					 seen with the goal); 0: only one in
 					 the line of sight and nearer */
-	float explore_goal_timeout_s; /* then look for the object again */
+	float explore_goal_timeout_s; /* then look for the object again;
+					 0 = never (the thesis) */
+	uint8_t join_when_goal_near;  /* 1: a goal first seen within its
+					 spacing sends the explorer to push
+					 (ours); 0: it approaches and may
+					 stand as a guide (the thesis) */
 	float corridor_centre_rad; /* most a would-be guide veers toward the
 				      middle between its side sonars */
 	float corridor_sonar_max_m; /* both sides this close: a corridor */

@@ -146,11 +146,12 @@ static uint8_t pick_event(const struct guide_ctx *ctx,
 	case GUIDE_EXPLORE_FOR_GOAL:
 		/* A goal first seen this close means the trail already
 		 * reaches here: one more guide would only crowd it. */
-		if (goal_within_spacing(p, pc))
+		if (p->join_when_goal_near && goal_within_spacing(p, pc))
 			return GUIDE_EV_GOAL_NEAR;
 		if (pc->goal.visible)
 			return GUIDE_EV_GOAL_SEEN;
-		return in_state > p->explore_goal_timeout_s ?
+		return p->explore_goal_timeout_s > 0.0f &&
+		       in_state > p->explore_goal_timeout_s ?
 			       GUIDE_EV_TIMEOUT : NO_EVENT;
 	case GUIDE_APPROACH_GOAL:
 		if (pc->goal.visible && pc->robot_in_line_of_sight)

@@ -22,4 +22,5 @@ target_include_directories(sil_report PUBLIC ${PROJECT_SOURCE_DIR}/sil
                                              ${PROJECT_SOURCE_DIR}/hal)
 # fsync(), fdopen() and friends are POSIX, hidden by -std=c11.
 target_compile_definitions(sil_report PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(sil_report PRIVATE PkgConfig::LIBPNG m)
+# render.c draws from scenario.h, which holds struct fw_params.
+target_link_libraries(sil_report PRIVATE PkgConfig::LIBPNG firmware m)

@@ -168,6 +168,13 @@ void json_number(struct json_writer *w, double v)
 	raw_value(w, numfmt_double(buf, v) ? buf : "null");
 }
 
+void json_float(struct json_writer *w, float v)
+{
+	char buf[NUMFMT_MAX];
+
+	raw_value(w, numfmt_float(buf, v) ? buf : "null");
+}
+
 void json_uint(struct json_writer *w, uint64_t v)
 {
 	char buf[24];

@@ -43,6 +43,8 @@ void json_key(struct json_writer *w, const char *key);
 void json_string(struct json_writer *w, const char *s);
 void json_number(struct json_writer *w, double v);
 void json_uint(struct json_writer *w, uint64_t v);
+/* A float with the fewest digits that read back as the same float. */
+void json_float(struct json_writer *w, float v);
 void json_bool(struct json_writer *w, bool v);
 void json_null(struct json_writer *w);
 

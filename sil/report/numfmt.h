@@ -17,4 +17,8 @@
  */
 bool numfmt_double(char buf[NUMFMT_MAX], double v);
 
+/* The same for a float: the fewest digits (1 to 9) that strtof() reads
+ * back as exactly v (0.3, not 0.30000001192092896). */
+bool numfmt_float(char buf[NUMFMT_MAX], float v);
+
 #endif /* SIL_REPORT_NUMFMT_H */

@@ -55,6 +55,16 @@ struct report_robot_final {
 	bool guide;          /* its shell shows the guide colour */
 };
 
+/* One firmware parameter as the run used it: a number (rows = cols = 1)
+ * or a table of rows lists of cols numbers (values row-major). Floats are
+ * written with the fewest digits that read back as the same float. */
+struct report_param {
+	const char *name;
+	size_t rows, cols;
+	const double *values;
+	bool single;         /* the field is a float (else a whole number) */
+};
+
 /*
  * Everything result.json says about one run. Strings and arrays are
  * borrowed. A number that is not finite is written as null (JSON has no
@@ -75,13 +85,19 @@ struct report_result {
 	double wall_time_s;       /* the only two fields that may differ */
 	double real_time_factor;  /* between runs with the same seed */
 	const struct report_robot_final *robots_final; /* robots entries */
+	double time_limit_s;      /* the run's limit (scenario or --until) */
+	const char *firmware_preset; /* the preset the parameters start from */
+	size_t param_count;       /* every firmware parameter, in order */
+	const struct report_param *params;
 };
 
 /*
  * Write dir/result.json from *r, with the fields in this order: scenario,
  * seed, robots, success, interrupted, sim_time_s, time_to_home_s,
  * guide_phase_s, guides {count, positions [[x, y], ...]}, wall_time_s,
- * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...].
+ * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...],
+ * time_limit_s, firmware_preset, firmware {NAME: value, ...} (the whole
+ * parameter set, so that the file alone reproduces the run).
  * Numbers carry the fewest digits that read back as the same double.
  * Strings are escaped, and bytes that are not valid UTF-8 become U+FFFD.
  * Fails on a NULL argument, out of memory or any file error.

@@ -49,6 +49,48 @@ static void write_robot(struct json_writer *w,
 	json_end_object(w);
 }
 
+static void write_param_value(struct json_writer *w,
+			      const struct report_param *p, double v)
+{
+	if (p->single)
+		json_float(w, (float)v);
+	else
+		json_number(w, v);
+}
+
+/* Every firmware parameter the run used, tables as lists of rows. */
+static void write_firmware(struct json_writer *w,
+			   const struct report_result *r)
+{
+	size_t i, row, col;
+
+	json_key(w, "time_limit_s");
+	json_number(w, r->time_limit_s);
+	json_key(w, "firmware_preset");
+	json_string(w, r->firmware_preset);
+	json_key(w, "firmware");
+	json_begin_object(w, false);
+	for (i = 0; i < r->param_count; i++) {
+		const struct report_param *p = &r->params[i];
+
+		json_key(w, p->name);
+		if (p->rows == 1 && p->cols == 1) {
+			write_param_value(w, p, p->values[0]);
+			continue;
+		}
+		json_begin_array(w, false);
+		for (row = 0; row < p->rows; row++) {
+			json_begin_array(w, true);
+			for (col = 0; col < p->cols; col++)
+				write_param_value(w, p,
+						  p->values[row * p->cols + col]);
+			json_end_array(w);
+		}
+		json_end_array(w);
+	}
+	json_end_object(w);
+}
+
 /* Build the document; the caller checks json_finish(). */
 static void write_document(struct json_writer *w,
 			   const struct report_result *r)
@@ -82,6 +124,7 @@ static void write_document(struct json_writer *w,
 	for (i = 0; i < r->robots; i++)
 		write_robot(w, &r->robots_final[i]);
 	json_end_array(w);
+	write_firmware(w, r);
 	json_end_object(w);
 }
 

@@ -29,6 +29,14 @@ void cli_usage(FILE *to)
 	      "  --lcm-log FILE       also write every sensor message to an LCM\n"
 	      "                       event log (lcm-logplayer, lcm-spy)\n"
 	      "  --lcm-url URL        LCM provider (default memq://, in-process)\n"
+	      "  --preset NAME        firmware parameters start from preset NAME\n"
+	      "                       (default, thesis; see docs/firmware.md)\n"
+	      "                       instead of the scenario's; fields the\n"
+	      "                       scenario sets are kept\n"
+	      "  --set NAME=VALUE     set one firmware parameter (a field of\n"
+	      "                       struct fw_params), after the scenario's\n"
+	      "                       firmware section; repeatable. The weights:\n"
+	      "                       braitenberg_weights=[[m1,m2],...] (9 rows)\n"
 	      "  --quiet              no progress line\n"
 	      "  --help               this text\n"
 	      "\n"
@@ -103,7 +111,8 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		if (strcmp(a, "--seed") && strcmp(a, "--robots") &&
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
-		    strcmp(a, "--lcm-url")) {
+		    strcmp(a, "--lcm-url") && strcmp(a, "--set") &&
+		    strcmp(a, "--preset")) {
 			snprintf(err, len, "unknown option '%s' (see --help)", a);
 			return -1;
 		}
@@ -134,6 +143,20 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 				return -1;
 		} else if (strcmp(a, "--out") == 0) {
 			cli->out_dir = v;
+		} else if (strcmp(a, "--set") == 0) {
+			if (cli->set_count == CLI_MAX_SETS) {
+				snprintf(err, len, "--set: at most %d",
+					 CLI_MAX_SETS);
+				return -1;
+			}
+			if (strchr(v, '=') == NULL || v[0] == '=') {
+				snprintf(err, len, "--set: expected NAME=VALUE, "
+					 "not '%s'", v);
+				return -1;
+			}
+			cli->sets[cli->set_count++] = v;
+		} else if (strcmp(a, "--preset") == 0) {
+			cli->preset = v;
 		} else if (strcmp(a, "--lcm-log") == 0) {
 			cli->lcm_log = v;
 		} else {

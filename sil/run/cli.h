@@ -8,6 +8,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Most --set options one command line may give. */
+#define CLI_MAX_SETS 128
+
 struct cli {
 	const char *scenario_path;
 	int has_seed;
@@ -20,6 +23,9 @@ struct cli {
 	const char *lcm_url;
 	int quiet;
 	int help;
+	const char *preset;     /* --preset NAME, NULL: the scenario's */
+	size_t set_count;       /* --set NAME=VALUE, in order */
+	const char *sets[CLI_MAX_SETS];
 };
 
 /*

@@ -61,6 +61,7 @@ int main(int argc, char **argv)
 	struct cli cli;
 	char err[1024], buf[1024];
 	int rc = EXIT_USAGE;
+	size_t i;
 
 	if (cli_parse(argc, argv, &cli, err, sizeof(err)) != 0) {
 		fprintf(stderr, "sil_run: %s\n", err);
@@ -74,6 +75,12 @@ int main(int argc, char **argv)
 	sc = scenario_load(cli.scenario_path, &serr);
 	if (sc == NULL)
 		goto bad_scenario;
+	if (cli.preset &&
+	    scenario_firmware_preset(sc, cli.preset, &serr) != 0)
+		goto bad_scenario;
+	for (i = 0; i < cli.set_count; i++)
+		if (scenario_firmware_set(sc, cli.sets[i], &serr) != 0)
+			goto bad_scenario;
 	if (cli.has_seed)
 		sc->sim.seed = cli.seed;
 	if (cli.robots > 0 &&

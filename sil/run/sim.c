@@ -134,7 +134,7 @@ struct sim *sim_create(const struct scenario *sc,
 	sensor_bus_set_time(s->bus, 0.0);
 	for (i = 0; i < s->robots; i++) {
 		world_rng_seed(&s->noise[i], robot_seed(sc->sim.seed, i, 1));
-		if (fw_init(&s->fw[i], NULL,
+		if (fw_init(&s->fw[i], &sc->firmware.params,
 			    (uint32_t)robot_seed(sc->sim.seed, i, 2),
 			    sensor_bus_hal(s->bus, i)) != FW_OK) {
 			snprintf(err, len, "robot %zu: firmware init failed", i);
@@ -256,11 +256,36 @@ static int sample_trajectories(struct sim *s, double t)
 	return report_traj_add_object(s->traj, t, o.x, o.y);
 }
 
+/* Every row of fw_param_table as result.json records it; values[] holds
+ * the numbers (FW_PARAM_MAX rows of at most FW_PARAM_WEIGHT_COUNT). */
+static size_t firmware_params(const struct fw_params *fp,
+			      struct report_param *out, double *values)
+{
+	size_t i, j, used = 0;
+
+	for (i = 0; i < fw_param_count; i++) {
+		const struct fw_param_desc *d = &fw_param_table[i];
+		size_t n = fw_param_elements(d);
+
+		out[i].name = d->name;
+		out[i].rows = n == 1 ? 1 : FW_BRAITENBERG_ROWS;
+		out[i].cols = n == 1 ? 1 : 2;
+		out[i].values = values + used;
+		out[i].single = d->type == FW_PARAM_FLOAT ||
+				d->type == FW_PARAM_WEIGHTS;
+		for (j = 0; j < n; j++)
+			values[used++] = fw_param_get(fp, d, j);
+	}
+	return fw_param_count;
+}
+
 /* Everything --out asks for, written whole. */
 static int write_outputs(struct sim *s, const struct sim_summary *sum,
 			 char *err, size_t len)
 {
 	struct report_robot_final *fin;
+	struct report_param params[FW_PARAM_MAX];
+	double values[FW_PARAM_MAX * FW_PARAM_WEIGHT_COUNT];
 	struct report_result r;
 	size_t i;
 	int rc = -1;
@@ -294,6 +319,12 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.wall_time_s = sum->wall_time_s;
 	r.real_time_factor = sum->real_time_factor;
 	r.robots_final = fin;
+	r.time_limit_s = s->opt.until_s > 0.0 ? s->opt.until_s :
+						 s->sc->sim.time_limit_s;
+	r.firmware_preset = s->sc->firmware.preset;
+	r.param_count = firmware_params(&s->sc->firmware.params, params,
+					values);
+	r.params = params;
 
 	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
 		goto out;

@@ -4,12 +4,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
 add_library(sil_scenario STATIC
+  fw_param_table.c
   scenario.c
   scenario_error.c
   scenario_geometry.c
   scenario_limits.c
   scenario_place.c
   scenario_read.c
+  scenario_read_firmware.c
   scenario_read_obstacles.c
   scenario_read_robots.c
   scenario_validate.c
@@ -21,4 +23,5 @@ target_include_directories(sil_scenario PUBLIC
   ${PROJECT_SOURCE_DIR}/sil
   ${PROJECT_SOURCE_DIR}/hal
 )
-target_link_libraries(sil_scenario PRIVATE PkgConfig::YAML m)
+# The firmware section sets struct fw_params (firmware/interface).
+target_link_libraries(sil_scenario PUBLIC firmware PRIVATE PkgConfig::YAML m)

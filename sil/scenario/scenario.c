@@ -41,6 +41,10 @@ static void set_defaults(struct scenario *sc)
 	sc->sim.physics_step_s = 0.01;
 	sc->sim.time_limit_s = 3600.0;
 	sc->sim.seed = 1;
+
+	sc->firmware.params = fw_params_default();
+	scenario_copy_string(sc->firmware.preset, sizeof(sc->firmware.preset),
+			     "default");
 }
 
 struct scenario *scenario_new(void)

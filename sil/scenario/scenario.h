@@ -11,6 +11,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "scenario/fw_param_table.h"
+
 /* Where in the YAML file a value came from, for error messages. 0 = made in
  * code (defaults, --robots). Lines and columns count from 1. */
 struct scenario_src {
@@ -105,6 +107,17 @@ struct scenario {
 		uint32_t seed;         /* default 1 */
 		struct scenario_src src; /* the sim section */
 	} sim;
+
+	/* What every robot's firmware runs with: the preset (default
+	 * "default"), then the file's firmware section, then --set. */
+	struct {
+		struct fw_params params;
+		char preset[16];
+		/* given[i]: fw_param_table[i] was set by the file or --set
+		 * (kept when another preset is chosen). */
+		unsigned char given[FW_PARAM_MAX];
+		struct scenario_src src; /* the firmware section */
+	} firmware;
 };
 
 /* Where a loading or validation error was found and what is wrong. */
@@ -176,6 +189,25 @@ int scenario_set_robot_count(struct scenario *sc, size_t n,
  * were and the error names the start area's line.
  */
 int scenario_place_robots(struct scenario *sc, uint32_t seed,
+			  struct scenario_error *err);
+
+/*
+ * Make preset name (fw_param_preset_names) the base of sc's firmware
+ * parameters, keeping every field the file or --set gave (the
+ * --preset option). Returns 0, or -1 with *err (no position) for an
+ * unknown name, leaving sc as it was.
+ */
+int scenario_firmware_preset(struct scenario *sc, const char *name,
+			     struct scenario_error *err);
+
+/*
+ * Set one firmware parameter from "NAME=VALUE" (the --set option), VALUE
+ * written as in the firmware section (a number, or the weights as
+ * [[m1, m2], ...] of 9 rows). Returns 0, or -1 with *err (file "--set",
+ * no position) for an unknown name, a wrong type or a value out of range,
+ * leaving sc as it was.
+ */
+int scenario_firmware_set(struct scenario *sc, const char *assignment,
 			  struct scenario_error *err);
 
 void scenario_free(struct scenario *sc);

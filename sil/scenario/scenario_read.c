@@ -1,6 +1,7 @@
 /*
  * scenario_read.c - the top level of a scenario file and its fixed
- * sections: name, arena, home, object, sensors, sim. Sections are read in
+ * sections: name, arena, home, object, sensors, sim (firmware has its
+ * own file). Sections are read in
  * this order whatever their order in the file, because walls and blocks
  * take their default height and thickness from the arena.
  */
@@ -220,6 +221,7 @@ enum root_key {
 	ROOT_ROBOTS,
 	ROOT_SENSORS,
 	ROOT_SIM,
+	ROOT_FIRMWARE,
 	ROOT_KEY_COUNT
 };
 
@@ -227,7 +229,7 @@ int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 {
 	static const char *const keys[ROOT_KEY_COUNT] = {
 		"name", "arena", "walls", "blocks", "home", "object",
-		"robots", "sensors", "sim"
+		"robots", "sensors", "sim", "firmware"
 	};
 	static const enum root_key required[] = { ROOT_ARENA, ROOT_HOME,
 						  ROOT_OBJECT, ROOT_ROBOTS };
@@ -280,6 +282,10 @@ int scenario_read_document(struct yaml_ctx *ctx, struct scenario *sc)
 		return -1;
 	if (e[ROOT_SIM].value &&
 	    read_sim(ctx, e[ROOT_SIM].value, yaml_src(e[ROOT_SIM].key), sc))
+		return -1;
+	if (e[ROOT_FIRMWARE].value &&
+	    scenario_read_firmware(ctx, e[ROOT_FIRMWARE].value,
+				   yaml_src(e[ROOT_FIRMWARE].key), sc))
 		return -1;
 	return 0;
 }

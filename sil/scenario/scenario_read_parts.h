@@ -18,4 +18,10 @@ int scenario_read_blocks(struct yaml_ctx *ctx, yaml_node_t *node,
 int scenario_read_robots(struct yaml_ctx *ctx, yaml_node_t *node,
 			 struct scenario_src where, struct scenario *sc);
 
+/* The firmware section (scenario_read_firmware.c): a mapping of preset
+ * and fw_params field names; sc->firmware is changed only when all of it
+ * reads. */
+int scenario_read_firmware(struct yaml_ctx *ctx, yaml_node_t *node,
+			   struct scenario_src where, struct scenario *sc);
+
 #endif /* SIL_SCENARIO_READ_PARTS_H */

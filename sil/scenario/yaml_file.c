@@ -117,23 +117,32 @@ static int parser_error(const yaml_parser_t *parser, const char *path,
 int yaml_file_load(const char *path, yaml_document_t *doc,
 		   struct scenario_error *err)
 {
-	yaml_parser_t parser;
-	yaml_document_t extra;
-	yaml_node_t *extra_root;
 	unsigned char *text = NULL;
 	size_t len = 0;
-	int ret = -1;
+	int ret;
 
 	memset(doc, 0, sizeof(*doc));
 	if (read_whole_file(path, &text, &len, err))
 		return -1;
-	if (!yaml_parser_initialize(&parser)) {
-		scenario_error_set(err, path, src_of_offset(text, len, 0),
-				   "out of memory");
-		goto out_text;
-	}
-	yaml_parser_set_input_string(&parser, text, len);
+	ret = yaml_text_load(path, text, len, doc, err);
+	free(text);
+	return ret;
+}
 
+int yaml_text_load(const char *path, const unsigned char *text, size_t len,
+		   yaml_document_t *doc, struct scenario_error *err)
+{
+	yaml_parser_t parser;
+	yaml_document_t extra;
+	yaml_node_t *extra_root;
+	int ret = -1;
+
+	memset(doc, 0, sizeof(*doc));
+	if (!yaml_parser_initialize(&parser))
+		return scenario_error_set(err, path,
+					  src_of_offset(text, len, 0),
+					  "out of memory");
+	yaml_parser_set_input_string(&parser, text, len);
 	if (!yaml_parser_load(&parser, doc)) {
 		parser_error(&parser, path, text, len, err);
 		goto out_parser;
@@ -167,7 +176,5 @@ out_doc:
 	memset(doc, 0, sizeof(*doc));
 out_parser:
 	yaml_parser_delete(&parser);
-out_text:
-	free(text);
 	return ret;
 }

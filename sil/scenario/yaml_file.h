@@ -22,4 +22,11 @@
 int yaml_file_load(const char *path, yaml_document_t *doc,
 		   struct scenario_error *err);
 
+/*
+ * The same for len bytes of text in memory, named path in messages (the
+ * caller keeps text).
+ */
+int yaml_text_load(const char *path, const unsigned char *text, size_t len,
+		   yaml_document_t *doc, struct scenario_error *err);
+
 #endif /* SIL_SCENARIO_YAML_FILE_H */

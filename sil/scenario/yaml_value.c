@@ -282,8 +282,7 @@ yaml_node_t *yaml_list_item(struct yaml_ctx *ctx, yaml_node_t *list, size_t i)
 				      list->data.sequence.items.start[i]);
 }
 
-/* Levenshtein distance, capped: only "is it close?" matters. */
-static size_t edit_distance(const char *a, const char *b)
+size_t yaml_edit_distance(const char *a, const char *b)
 {
 	size_t row[64], la = strlen(a), lb = strlen(b), i, j;
 
@@ -318,7 +317,7 @@ static int unknown_key(struct yaml_ctx *ctx, const yaml_node_t *key,
 	size_t used = 0, i, best = 3, best_i = key_count;
 
 	for (i = 0; i < key_count; i++) {
-		size_t d = edit_distance(scalar_text(key), keys[i]);
+		size_t d = yaml_edit_distance(scalar_text(key), keys[i]);
 
 		if (d < best) {
 			best = d;

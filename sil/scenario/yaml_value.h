@@ -69,4 +69,8 @@ int yaml_read_list(struct yaml_ctx *ctx, yaml_node_t *node, const char *what,
 yaml_node_t *yaml_list_item(struct yaml_ctx *ctx, yaml_node_t *list,
 			    size_t i);
 
+/* Levenshtein distance of a and b, capped at 99 (only "is it close?"
+ * matters, for "did you mean" hints). */
+size_t yaml_edit_distance(const char *a, const char *b);
+
 #endif /* SIL_SCENARIO_YAML_VALUE_H */

@@ -12,7 +12,8 @@ add_library(sil_world STATIC
   rng.c)
 target_include_directories(sil_world PUBLIC ${PROJECT_SOURCE_DIR}/sil
                                             ${PROJECT_SOURCE_DIR}/hal)
-target_link_libraries(sil_world PUBLIC PkgConfig::SIL_WORLD_ODE m)
+# world.h includes scenario.h, which holds struct fw_params.
+target_link_libraries(sil_world PUBLIC PkgConfig::SIL_WORLD_ODE firmware m)
 khepera_c11(sil_world)
 
 # Not a test: prints the cost of a step and of a sensor read (make bench).

@@ -120,6 +120,30 @@ static void explore_for_goal_finds_trail_already_here(void **state)
 	assert_false(fw_is_guide(&r.fw));
 }
 
+/* The thesis's rule (join_when_goal_near = 0): a near goal is approached
+ * like any other. */
+static void explore_for_goal_near_goal_approached_as_thesis(void **state)
+{
+	(void)state;
+	r.fw.params.join_when_goal_near = 0;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f,
+			    r.fw.params.guide_spacing_m - 0.5f);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_GOAL);
+	assert_int_equal(r.fw.mode.rec.state, MODE_GUIDE);
+}
+
+/* explore_goal_timeout_s = 0: the thesis's explorer never gives up. */
+static void explore_for_goal_never_gives_up_as_thesis(void **state)
+{
+	(void)state;
+	r.fw.params.explore_goal_timeout_s = 0.0f;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	rig_run(&r, 2000.0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_GOAL);
+}
+
 static void explore_for_goal_gives_up(void **state)
 {
 	(void)state;
@@ -262,6 +286,11 @@ int main(void)
 		cmocka_unit_test_setup(explore_for_goal_finds_trail_already_here,
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_gives_up, setup),
+		cmocka_unit_test_setup(
+			explore_for_goal_near_goal_approached_as_thesis,
+			setup),
+		cmocka_unit_test_setup(
+			explore_for_goal_never_gives_up_as_thesis, setup),
 		cmocka_unit_test_setup(approach_goal_abandons_for_robot_in_sight,
 				       setup),
 		cmocka_unit_test_setup(approach_goal_ignores_robot_off_the_line,
