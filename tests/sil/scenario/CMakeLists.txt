@@ -5,7 +5,8 @@ set(scenario_test_defs
   SCENARIO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
 )
 
-foreach(t test_scenario_shipped test_scenario_errors test_scenario_place)
+foreach(t test_scenario_shipped test_scenario_errors test_scenario_place
+          test_scenario_firmware)
   khepera_test(${t} ${t}.c scenario_fixture.c LIBS sil_scenario m)
   khepera_c11(${t})
   target_compile_definitions(${t} PRIVATE ${scenario_test_defs})
