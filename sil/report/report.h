@@ -28,6 +28,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "scene.h"
 
@@ -103,6 +104,15 @@ struct report_result {
  * Fails on a NULL argument, out of memory or any file error.
  */
 int report_write_result(const char *dir, const struct report_result *r,
+			char *err, size_t len);
+
+/*
+ * Print {"firmware_preset": ..., "firmware": {...}} to to, exactly as
+ * result.json holds them (sil_run --print-params). Fails on a NULL
+ * argument, out of memory or a write error.
+ */
+int report_print_params(FILE *to, const char *preset,
+			const struct report_param *params, size_t count,
 			char *err, size_t len);
 
 /* ---- Trajectories ------------------------------------------------------ */

@@ -4,6 +4,7 @@
 #include "report.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "atomic_file.h"
 #include "errmsg.h"
@@ -58,20 +59,18 @@ static void write_param_value(struct json_writer *w,
 		json_number(w, v);
 }
 
-/* Every firmware parameter the run used, tables as lists of rows. */
-static void write_firmware(struct json_writer *w,
-			   const struct report_result *r)
+/* firmware_preset and firmware {...}: tables as lists of rows. */
+static void write_params(struct json_writer *w, const char *preset,
+			 const struct report_param *params, size_t count)
 {
 	size_t i, row, col;
 
-	json_key(w, "time_limit_s");
-	json_number(w, r->time_limit_s);
 	json_key(w, "firmware_preset");
-	json_string(w, r->firmware_preset);
+	json_string(w, preset);
 	json_key(w, "firmware");
 	json_begin_object(w, false);
-	for (i = 0; i < r->param_count; i++) {
-		const struct report_param *p = &r->params[i];
+	for (i = 0; i < count; i++) {
+		const struct report_param *p = &params[i];
 
 		json_key(w, p->name);
 		if (p->rows == 1 && p->cols == 1) {
@@ -89,6 +88,15 @@ static void write_firmware(struct json_writer *w,
 		json_end_array(w);
 	}
 	json_end_object(w);
+}
+
+/* Every firmware parameter the run used, and its time limit. */
+static void write_firmware(struct json_writer *w,
+			   const struct report_result *r)
+{
+	json_key(w, "time_limit_s");
+	json_number(w, r->time_limit_s);
+	write_params(w, r->firmware_preset, r->params, r->param_count);
 }
 
 /* Build the document; the caller checks json_finish(). */
@@ -148,6 +156,36 @@ int report_write_result(const char *dir, const struct report_result *r,
 	}
 	ret = report_file_write_all(dir, "result.json", buf.data, buf.len, err,
 				    len);
+out:
+	strbuf_free(&buf);
+	return ret;
+}
+
+int report_print_params(FILE *to, const char *preset,
+			const struct report_param *params, size_t count,
+			char *err, size_t len)
+{
+	struct strbuf buf = STRBUF_INIT;
+	struct json_writer w;
+	int ret = -1;
+
+	if (!to || (count > 0 && !params)) {
+		report_errf(err, len, "parameters: missing input");
+		return -1;
+	}
+	json_init(&w, &buf);
+	json_begin_object(&w, false);
+	write_params(&w, preset, params, count);
+	json_end_object(&w);
+	if (json_finish(&w) != 0) {
+		report_errf(err, len, "parameters: out of memory");
+		goto out;
+	}
+	if (fwrite(buf.data, 1, buf.len, to) != buf.len || fflush(to) != 0) {
+		report_errf(err, len, "parameters: cannot write them");
+		goto out;
+	}
+	ret = 0;
 out:
 	strbuf_free(&buf);
 	return ret;

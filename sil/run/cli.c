@@ -37,6 +37,9 @@ void cli_usage(FILE *to)
 	      "                       struct fw_params), after the scenario's\n"
 	      "                       firmware section; repeatable. The weights:\n"
 	      "                       braitenberg_weights=[[m1,m2],...] (9 rows)\n"
+	      "  --print-params       print the firmware parameters the run would\n"
+	      "                       use, as result.json records them (JSON),\n"
+	      "                       and exit without running\n"
 	      "  --quiet              no progress line\n"
 	      "  --help               this text\n"
 	      "\n"
@@ -94,6 +97,10 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 			cli->help = 1;
 			return 0;
+		}
+		if (strcmp(a, "--print-params") == 0) {
+			cli->print_params = 1;
+			continue;
 		}
 		if (strcmp(a, "--quiet") == 0) {
 			cli->quiet = 1;

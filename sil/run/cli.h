@@ -23,6 +23,7 @@ struct cli {
 	const char *lcm_url;
 	int quiet;
 	int help;
+	int print_params;       /* --print-params: print them, run nothing */
 	const char *preset;     /* --preset NAME, NULL: the scenario's */
 	size_t set_count;       /* --set NAME=VALUE, in order */
 	const char *sets[CLI_MAX_SETS];

@@ -51,6 +51,22 @@ static void print_summary(const struct scenario *sc,
 	       s->real_time_factor);
 }
 
+/* --print-params: what result.json would record, on stdout. */
+static int print_params(const struct scenario *sc)
+{
+	struct report_param params[FW_PARAM_MAX];
+	double values[FW_PARAM_MAX * FW_PARAM_WEIGHT_COUNT];
+	size_t n = sim_firmware_params(&sc->firmware.params, params, values);
+	char err[256];
+
+	if (report_print_params(stdout, sc->firmware.preset, params, n, err,
+				sizeof(err)) != 0) {
+		fprintf(stderr, "sil_run: %s\n", err);
+		return EXIT_RUN_FAILED;
+	}
+	return 0;
+}
+
 int main(int argc, char **argv)
 {
 	struct scenario_error serr;
@@ -81,6 +97,10 @@ int main(int argc, char **argv)
 	for (i = 0; i < cli.set_count; i++)
 		if (scenario_firmware_set(sc, cli.sets[i], &serr) != 0)
 			goto bad_scenario;
+	if (cli.print_params) {
+		rc = print_params(sc);
+		goto out;
+	}
 	if (cli.has_seed)
 		sc->sim.seed = cli.seed;
 	if (cli.robots > 0 &&

@@ -256,9 +256,7 @@ static int sample_trajectories(struct sim *s, double t)
 	return report_traj_add_object(s->traj, t, o.x, o.y);
 }
 
-/* Every row of fw_param_table as result.json records it; values[] holds
- * the numbers (FW_PARAM_MAX rows of at most FW_PARAM_WEIGHT_COUNT). */
-static size_t firmware_params(const struct fw_params *fp,
+size_t sim_firmware_params(const struct fw_params *fp,
 			      struct report_param *out, double *values)
 {
 	size_t i, j, used = 0;
@@ -322,7 +320,7 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.time_limit_s = s->opt.until_s > 0.0 ? s->opt.until_s :
 						 s->sc->sim.time_limit_s;
 	r.firmware_preset = s->sc->firmware.preset;
-	r.param_count = firmware_params(&s->sc->firmware.params, params,
+	r.param_count = sim_firmware_params(&s->sc->firmware.params, params,
 					values);
 	r.params = params;
 

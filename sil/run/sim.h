@@ -17,6 +17,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "report/report.h"
 #include "scenario/scenario.h"
 
 /* 20 Hz: the firmware's control period on the robot and in the SIL. */
@@ -84,5 +85,13 @@ void sim_destroy(struct sim *s);
  */
 void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	     struct sim_summary *out, char *err, size_t len);
+
+/*
+ * Every row of fw_param_table with its value in *fp, as result.json
+ * records them: out[] needs FW_PARAM_MAX entries, values[] FW_PARAM_MAX *
+ * FW_PARAM_WEIGHT_COUNT numbers (out[] points into it). Returns the count.
+ */
+size_t sim_firmware_params(const struct fw_params *fp,
+			   struct report_param *out, double *values);
 
 #endif /* SIL_SIM_H */

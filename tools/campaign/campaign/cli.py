@@ -1,0 +1,227 @@
+"""sil_campaign's verbs: run, summary, status (docs/campaigns.md)."""
+
+import argparse
+import os
+import shutil
+import sys
+
+from . import local, runs as runs_mod, slurm, spec, summary
+
+EXIT_OK, EXIT_FAILED_RUNS, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+def find_sil_run(given):
+    """--sil-run, $SIL_RUN, ./sil_run beside the sil_campaign typed,
+    the build folder of this source tree, or sil_run on PATH."""
+    if given:
+        return given
+    if os.environ.get("SIL_RUN"):
+        return os.environ["SIL_RUN"]
+    here = os.path.dirname(os.path.abspath(sys.argv[0]))
+    source = os.path.dirname(os.path.realpath(sys.argv[0]))
+    for candidate in (os.path.join(here, "sil_run"),
+                      os.path.join(source, "..", "..", "build", "sil", "run",
+                                   "sil_run")):
+        if os.access(candidate, os.X_OK):
+            return os.path.normpath(candidate)
+    return shutil.which("sil_run") or "sil_run"
+
+
+def _positive(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("'%s' is not a whole number" % text)
+    if v < 1:
+        raise argparse.ArgumentTypeError("needs at least 1, not %d" % v)
+    return v
+
+
+def _slurm_time(text):
+    if not slurm.TIME_RE.match(text):
+        raise argparse.ArgumentTypeError(
+            "'%s' is not a Slurm time (HH:MM:SS, MM:SS, MM or D-HH:MM:SS)"
+            % text)
+    return text
+
+
+def parser():
+    p = argparse.ArgumentParser(
+        prog="sil_campaign",
+        description="Many sil_run runs as one campaign: the product of a "
+        "campaign file's scenarios, robot counts, seeds and variants, run "
+        "locally or as a Slurm job array, resumable, with statistics and "
+        "figures. See docs/campaigns.md.",
+        epilog="exit status: 0 all well, 1 some runs failed (their logs "
+        "are named), 2 bad usage or a bad campaign file, 130 interrupted "
+        "(rerun the same command to resume).")
+    sub = p.add_subparsers(dest="verb", metavar="VERB")
+    sub.required = True
+    r = sub.add_parser(
+        "run", help="run (or submit) every run not yet done",
+        description="Run every run of CAMPAIGN.yaml that DIR does not hold "
+        "complete yet, each into DIR/runs/<run>/. A rerun skips complete "
+        "runs (a whole result.json of the same scenario, parameters and "
+        "seed) and redoes the rest.")
+    r.add_argument("campaign", metavar="CAMPAIGN.yaml")
+    r.add_argument("--out", required=True, metavar="DIR",
+                   help="the campaign folder (made if missing; one made "
+                   "from another campaign is refused)")
+    r.add_argument("-j", "--jobs", type=_positive, default=None, metavar="N",
+                   help="runs at once (default: the number of cores, %d)"
+                   % local.default_jobs())
+    r.add_argument("--sil-run", metavar="PATH",
+                   help="the sil_run to use (default: $SIL_RUN, ./sil_run "
+                   "beside sil_campaign, or the build folder's)")
+    r.add_argument("--slurm", action="store_true",
+                   help="submit the missing runs as one Slurm job array "
+                   "(sbatch --array) and print its job id instead of "
+                   "running them here")
+    r.add_argument("--partition", metavar="P", help="with --slurm: the "
+                   "partition (sbatch --partition)")
+    r.add_argument("--time", type=_slurm_time, metavar="HH:MM:SS",
+                   help="with --slurm: each task's time limit (sbatch "
+                   "--time); a task cut short is redone on resume")
+    r.add_argument("--sbatch-arg", action="append", default=[],
+                   metavar="ARG", help="with --slurm: one more sbatch "
+                   "argument, e.g. --sbatch-arg=--account=lab (repeatable)")
+    r.add_argument("--runs-per-task", type=_positive, default=1,
+                   metavar="K", help="with --slurm: runs per array task, "
+                   "one after another (default 1; raised so that no array "
+                   "has more than %d tasks)" % slurm.MAX_TASKS)
+    s = sub.add_parser(
+        "summary", help="write runs.csv, summary.csv, summary.md, figures",
+        description="Write DIR/runs.csv (one row per run), DIR/summary.csv "
+        "and DIR/summary.md (per scenario x robots x variant: success rate "
+        "with its Wilson 95 %% interval, median, quartiles and best time "
+        "to Home, median guide phase and guides) and DIR/figures/*.png.")
+    s.add_argument("dir", metavar="DIR")
+    s.add_argument("--no-figures", action="store_true",
+                   help="only the CSV and Markdown files")
+    st = sub.add_parser(
+        "status", help="how many runs are done, running, failed",
+        description="Count the runs of DIR by state: done (successes), "
+        "failed (with their logs), queued or running on Slurm, missing.")
+    st.add_argument("dir", metavar="DIR")
+    return p
+
+
+def task_parser():
+    """The hidden verb a Slurm array task runs: _task DIR BATCH TASK."""
+    t = argparse.ArgumentParser(prog="sil_campaign _task",
+                                description="one Slurm array task "
+                                "(written into job.sh by run --slurm)")
+    t.add_argument("dir")
+    t.add_argument("batch")
+    t.add_argument("task", type=int)
+    return t
+
+
+def cmd_run(a):
+    if not a.slurm and (a.partition or a.time or a.sbatch_arg):
+        sys.stderr.write("sil_campaign run: --partition, --time and "
+                         "--sbatch-arg need --slurm\n")
+        return EXIT_USAGE
+    sil_run = find_sil_run(a.sil_run)
+    if not os.access(sil_run, os.X_OK):
+        sys.stderr.write("sil_campaign: no sil_run at '%s' (make sil, or "
+                         "give --sil-run)\n" % sil_run)
+        return EXIT_USAGE
+    sil_run = os.path.abspath(sil_run)
+    a.out = os.path.abspath(a.out)
+    try:
+        camp = spec.load(a.campaign)
+        plan = runs_mod.plan(camp, sil_run)
+    except (spec.CampaignError, runs_mod.ParamsError) as e:
+        sys.stderr.write("%s\n" % e)
+        return EXIT_USAGE
+    try:
+        plan = runs_mod.open_folder(a.out, camp, plan, sil_run)
+    except (ValueError, OSError) as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    if a.slurm:
+        try:
+            job, n, tasks = slurm.submit(
+                a.out, plan, os.path.realpath(sys.argv[0]), a.partition,
+                a.time, a.sbatch_arg, a.runs_per_task)
+        except slurm.SlurmError as e:
+            sys.stderr.write("sil_campaign: %s\n" % e)
+            return EXIT_FAILED_RUNS
+        if job is None:
+            print("nothing to submit: every run is done or already queued "
+                  "(sil_campaign status %s)" % a.out)
+        else:
+            print("submitted job %s: %d runs in %d array tasks "
+                  "(sil_campaign status %s)" % (job, n, tasks, a.out))
+            print(job)
+        return EXIT_OK
+    jobs = a.jobs or local.default_jobs()
+    try:
+        done, ok, failed = local.run_missing(a.out, plan, sil_run, jobs)
+    except local.Interrupted:
+        sys.stderr.write("sil_campaign: interrupted; the same command "
+                         "resumes (finished runs are kept)\n")
+        return EXIT_INTERRUPTED
+    print("%d of %d runs done, %d successes%s; sil_campaign summary %s"
+          % (done, len(plan), ok, ", %d FAILED (see their run.log)" % failed
+             if failed else "", a.out))
+    return EXIT_FAILED_RUNS if failed else EXIT_OK
+
+
+def cmd_summary(a):
+    try:
+        table = summary.summarize(a.dir, with_figures=not a.no_figures)
+    except (ValueError, OSError) as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    failed = sum(g["failed"] for g in table)
+    print("wrote %s (%d groups)%s" % (
+        ", ".join(os.path.join(a.dir, f) for f in
+                  ("runs.csv", "summary.csv", "summary.md") +
+                  (() if a.no_figures else ("figures/",))), len(table),
+        "; %d runs FAILED, listed in summary.md" % failed if failed else ""))
+    return EXIT_FAILED_RUNS if failed else EXIT_OK
+
+
+def cmd_status(a):
+    try:
+        doc = runs_mod.load_folder(a.dir)
+    except ValueError as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    counts, failed, slurm_ok = slurm.status_counts(a.dir, doc["runs"])
+    ok = sum(1 for r in doc["runs"]
+             if (runs_mod.read_result(a.dir, r) or {}).get("success"))
+    print("%s: %d runs" % (a.dir, len(doc["runs"])))
+    for state in ("done", "running", "queued", "started", "interrupted",
+                  "failed", "missing"):
+        if counts.get(state):
+            extra = " (%d successes)" % ok if state == "done" else ""
+            print("  %-11s %d%s" % (state, counts[state], extra))
+    for j in slurm.jobs(a.dir):
+        print("  slurm job %s: %d runs in %d tasks" % (j["job"], j["runs"],
+                                                      j["tasks"]))
+    if not slurm_ok:
+        print("  (squeue failed: queued/running not known)")
+    for r in failed:
+        st = runs_mod.read_status(a.dir, r) or {}
+        print("  FAILED %s: exit status %s, log %s"
+              % (r["id"], st.get("exit_code"),
+                 os.path.join(a.dir, st.get("log", "?"))))
+    return EXIT_FAILED_RUNS if failed else EXIT_OK
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["_task"]:
+        a = task_parser().parse_args(argv[1:])
+        return slurm.run_task(a.dir, a.batch, a.task)
+    a = parser().parse_args(argv)
+    if a.verb == "run":
+        return cmd_run(a)
+    if a.verb == "summary":
+        return cmd_summary(a)
+    if a.verb == "status":
+        return cmd_status(a)
+    return EXIT_USAGE

@@ -1,0 +1,171 @@
+"""The figures of sil_campaign summary, drawn with matplotlib (Agg):
+time to Home and guide-phase time as box plots per robot count (one panel
+per scenario, one colour per variant), success rate with its Wilson 95 %
+interval."""
+
+import math
+import os
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+COLOURS = plt.get_cmap("tab10").colors
+
+
+def _layout(table):
+    scenarios, robots, variants = [], {}, []
+    for g in table:
+        if g["scenario"] not in scenarios:
+            scenarios.append(g["scenario"])
+        robots.setdefault(g["scenario"], [])
+        if g["robots"] not in robots[g["scenario"]]:
+            robots[g["scenario"]].append(g["robots"])
+        if g["variant"] not in variants:
+            variants.append(g["variant"])
+    return scenarios, robots, variants
+
+
+def _robot_label(n):
+    return "scenario's" if n is None else str(n)
+
+
+def _panels(count, title):
+    cols = min(count, 3)
+    rows = int(math.ceil(count / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows),
+                             squeeze=False)
+    fig.suptitle(title)
+    for ax in axes.flat[count:]:
+        ax.set_visible(False)
+    return fig, list(axes.flat[:count])
+
+
+def _offsets(nvariants, width=0.8):
+    step = width / nvariants
+    return [(i - (nvariants - 1) / 2) * step for i in range(nvariants)], \
+        step * 0.85
+
+
+def _boxes(table, field, title, ylabel, empty_text, path):
+    scenarios, robots, variants = _layout(table)
+    by = {(g["scenario"], g["robots"], g["variant"]): g for g in table}
+    fig, axes = _panels(len(scenarios), title)
+    offs, width = _offsets(len(variants))
+    for ax, scen in zip(axes, scenarios):
+        xs = robots[scen]
+        any_data = False
+        for vi, var in enumerate(variants):
+            data, pos, counts = [], [], []
+            for xi, n in enumerate(xs):
+                g = by.get((scen, n, var))
+                if g is None:
+                    continue
+                values = g[field]
+                counts.append((xi + offs[vi], len(values), g["done"]))
+                if values:
+                    data.append(values)
+                    pos.append(xi + offs[vi])
+            if data:
+                any_data = True
+                colour = COLOURS[vi % len(COLOURS)]
+                ax.boxplot(data, positions=pos, widths=width,
+                           patch_artist=True, manage_ticks=False,
+                           boxprops={"facecolor": colour, "alpha": 0.45},
+                           medianprops={"color": "black"},
+                           flierprops={"marker": "o", "markersize": 3})
+                for p, values in zip(pos, data):
+                    ax.plot([p] * len(values), values, ".", color=colour,
+                            markersize=4, alpha=0.8)
+            for x, k, n in counts:
+                ax.annotate("%d/%d" % (k, n), (x, 0), xycoords=(
+                    "data", "axes fraction"), xytext=(0, 3),
+                    textcoords="offset points", ha="center", fontsize=7)
+        ax.set_xticks(range(len(xs)))
+        ax.set_xticklabels([_robot_label(n) for n in xs])
+        ax.set_xlim(-0.6, len(xs) - 0.4)
+        ax.set_xlabel("robots")
+        ax.set_ylabel(ylabel)
+        ax.set_title(scen)
+        ax.grid(axis="y", alpha=0.3)
+        if any_data:
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(min(0, lo) - 0.08 * (hi - min(0, lo)), hi)
+        else:
+            ax.text(0.5, 0.5, empty_text, transform=ax.transAxes,
+                    ha="center", va="center", color="grey")
+    handles = [Patch(facecolor=COLOURS[i % len(COLOURS)], alpha=0.45,
+                     edgecolor="black", label=v)
+               for i, v in enumerate(variants)]
+    fig.legend(handles=handles, title="variant (k/n: runs shown / "
+               "finished)", loc="lower center", ncol=min(len(variants), 4),
+               fontsize=8, title_fontsize=8)
+    fig.tight_layout(rect=(0, 0.1, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _success(table, path):
+    scenarios, robots, variants = _layout(table)
+    by = {(g["scenario"], g["robots"], g["variant"]): g for g in table}
+    fig, axes = _panels(len(scenarios),
+                        "Success rate with its Wilson 95 % interval")
+    offs, _ = _offsets(len(variants), 0.5)
+    for ax, scen in zip(axes, scenarios):
+        xs = robots[scen]
+        for vi, var in enumerate(variants):
+            colour = COLOURS[vi % len(COLOURS)]
+            for xi, n in enumerate(xs):
+                g = by.get((scen, n, var))
+                if g is None or not g["done"]:
+                    continue
+                x = xi + offs[vi]
+                rate = 100 * g["success_rate"]
+                ax.errorbar([x], [rate],
+                            yerr=[[max(0.0, rate - 100 * g["success_ci_lo"])],
+                                  [max(0.0,
+                                       100 * g["success_ci_hi"] - rate)]],
+                            fmt="o", color=colour, capsize=4,
+                            label=var if xi == 0 else None)
+                ax.annotate("%d/%d" % (g["successes"], g["done"]), (x, rate),
+                            xytext=(5, 0), textcoords="offset points",
+                            fontsize=7, va="center")
+        ax.set_xticks(range(len(xs)))
+        ax.set_xticklabels([_robot_label(n) for n in xs])
+        ax.set_xlim(-0.6, len(xs) - 0.4)
+        ax.set_ylim(-5, 105)
+        ax.set_xlabel("robots")
+        ax.set_ylabel("success rate (%)")
+        ax.set_title(scen)
+        ax.grid(axis="y", alpha=0.3)
+    handles = [plt.Line2D([], [], marker="o", linestyle="",
+                          color=COLOURS[i % len(COLOURS)], label=v)
+               for i, v in enumerate(variants)]
+    fig.legend(handles=handles, title="variant (successes/finished runs)",
+               loc="lower center", ncol=min(len(variants), 4), fontsize=8,
+               title_fontsize=8)
+    fig.tight_layout(rect=(0, 0.1, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def draw_all(root, table):
+    """Write DIR/figures/*.png; return [(title, path relative to root)]."""
+    d = os.path.join(root, "figures")
+    os.makedirs(d, exist_ok=True)
+    out = []
+    p = os.path.join(d, "time_to_home.png")
+    _boxes(table, "times", "Simulated time to Home (successful runs)",
+           "time to Home (s)", "no successful run", p)
+    out.append(("Time to Home per robot count", os.path.relpath(p, root)))
+    p = os.path.join(d, "success_rate.png")
+    _success(table, p)
+    out.append(("Success rate with Wilson 95 % interval",
+                os.path.relpath(p, root)))
+    p = os.path.join(d, "guide_phase.png")
+    _boxes(table, "phases", "Guide phase: simulated time the last guide "
+           "took its place", "guide phase (s)", "no run with guides", p)
+    out.append(("Guide-phase time per robot count",
+                os.path.relpath(p, root)))
+    return out

@@ -1,0 +1,88 @@
+"""The local backend: every missing run with sil_run, N at a time."""
+
+import os
+import signal
+import sys
+import threading
+from concurrent import futures
+
+from . import runs as runs_mod
+from .progress import Progress
+
+
+class Interrupted(Exception):
+    pass
+
+
+def run_missing(root, runs, sil_run, jobs, out=None):
+    """Run every run that is not done, jobs at a time, with a progress
+    display. Returns (done, successes, failed). On Ctrl-C (SIGINT) or
+    SIGTERM the running sil_runs are stopped (they write their results,
+    marked interrupted) and Interrupted is raised: a rerun resumes."""
+    out = out or sys.stderr
+    todo, done, ok = [], 0, 0
+    for run in runs:
+        state, result = runs_mod.state_of(root, run)
+        if state == "done":
+            done += 1
+            ok += 1 if result["success"] else 0
+        else:
+            todo.append(run)
+    prog = Progress(len(runs), done, ok, jobs, out)
+    if done:
+        out.write("%d of %d runs already done, %d to run\n"
+                  % (done, len(runs), len(todo)))
+    stopping = threading.Event()
+    procs, lock = set(), threading.Lock()
+
+    def on_start(proc):
+        with lock:
+            procs.add(proc)
+            if stopping.is_set():
+                proc.send_signal(signal.SIGINT)
+
+    def one(run):
+        if stopping.is_set():
+            return run, "skipped", None
+        state, result, _ = runs_mod.run_one(root, run, sil_run, on_start)
+        return run, state, result
+
+    def on_term(signum, frame):
+        raise KeyboardInterrupt
+
+    old_term = signal.signal(signal.SIGTERM, on_term)
+    pool = futures.ThreadPoolExecutor(max_workers=max(1, jobs))
+    pending = {pool.submit(one, run) for run in todo}
+    failed = 0
+    try:
+        while pending:
+            finished, pending = futures.wait(
+                pending, timeout=0.5, return_when=futures.FIRST_COMPLETED)
+            for f in finished:
+                run, state, result = f.result()
+                if state == "failed":
+                    failed += 1
+                prog.finished(run["id"], state, result)
+            prog.draw()
+    except KeyboardInterrupt:
+        stopping.set()
+        with lock:
+            for p in procs:
+                if p.poll() is None:
+                    p.send_signal(signal.SIGINT)
+        futures.wait(pending)
+        pool.shutdown(wait=True)
+        prog.end()
+        signal.signal(signal.SIGTERM, old_term)
+        raise Interrupted()
+    pool.shutdown(wait=True)
+    prog.end()
+    signal.signal(signal.SIGTERM, old_term)
+    return prog.done, prog.ok, failed
+
+
+def default_jobs():
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count() or 1

@@ -1,0 +1,36 @@
+"""The statistics of summary: Wilson score interval, quartiles."""
+
+import math
+
+import numpy
+
+Z95 = 1.959963984540054  # the 97.5 % point of the standard normal
+
+
+def wilson(successes, n, z=Z95):
+    """The Wilson score interval (lo, hi) of a proportion successes/n, in
+    0..1; (nan, nan) when n is 0."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = successes / n
+    denom = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
+    # Exactly 0 and 1 at the ends, not 1e-17 off by rounding.
+    lo = 0.0 if successes == 0 else max(0.0, centre - half)
+    hi = 1.0 if successes == n else min(1.0, centre + half)
+    return lo, hi
+
+
+def quartiles(values):
+    """(q1, median, q3) by linear interpolation (numpy's default, as
+    matplotlib's box plots draw them); nans when values is empty."""
+    if len(values) == 0:
+        nan = float("nan")
+        return nan, nan, nan
+    q = numpy.percentile(numpy.asarray(values, dtype=float), [25, 50, 75])
+    return float(q[0]), float(q[1]), float(q[2])
+
+
+def median(values):
+    return quartiles(values)[1]

@@ -1,0 +1,194 @@
+"""sil_campaign summary: runs.csv, summary.csv, summary.md and the
+figures of a campaign folder."""
+
+import csv
+import json
+import math
+import os
+
+from . import runs as runs_mod
+from . import stats
+
+RUN_COLUMNS = ["run", "scenario", "scenario_path", "robots", "variant",
+               "seed", "until", "state", "exit_code", "log", "success",
+               "time_to_home_s", "sim_time_s", "guide_phase_s", "guides",
+               "guide_positions", "interrupted", "time_limit_s",
+               "wall_time_s", "real_time_factor", "robots_final",
+               "firmware_preset"]
+GROUP_COLUMNS = ["scenario", "robots", "variant", "runs", "done", "failed",
+                 "missing", "successes", "success_rate", "success_ci_lo",
+                 "success_ci_hi", "time_median_s", "time_q1_s",
+                 "time_q3_s", "time_best_s", "guide_phase_median_s",
+                 "guides_median"]
+
+
+def _cell(v):
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return "" if math.isnan(v) else repr(v)
+    if isinstance(v, (list, dict)):
+        return json.dumps(v, separators=(",", ":"))
+    return str(v)
+
+
+def collect(root):
+    """One row (dict) per planned run, with its state and result."""
+    doc = runs_mod.load_folder(root)
+    rows = []
+    for run in doc["runs"]:
+        state, result = runs_mod.state_of(root, run)
+        status = runs_mod.read_status(root, run) or {}
+        row = {"run": run["id"], "scenario": run["label"],
+               "scenario_path": run["scenario"], "robots": run["robots"],
+               "variant": run["variant"], "seed": run["seed"],
+               "until": run["until"], "state": state,
+               "exit_code": status.get("exit_code") if state != "done"
+               else None,
+               "log": status.get("log") if state in ("failed",
+                                                    "interrupted") else None,
+               "firmware_preset": run["firmware_preset"]}
+        if result is not None:
+            row.update({
+                "robots": result["robots"],
+                "success": result["success"],
+                "time_to_home_s": result["time_to_home_s"],
+                "sim_time_s": result["sim_time_s"],
+                "guide_phase_s": result["guide_phase_s"],
+                "guides": result["guides"]["count"],
+                "guide_positions": result["guides"]["positions"],
+                "interrupted": result["interrupted"],
+                "time_limit_s": result["time_limit_s"],
+                "wall_time_s": result["wall_time_s"],
+                "real_time_factor": result["real_time_factor"],
+                "robots_final": result["robots_final"]})
+        for name, value in run["firmware"].items():
+            row["fw." + name] = value
+        rows.append(row)
+    return doc, rows
+
+
+def group_key(row):
+    return (row["scenario"], row["robots"], row["variant"])
+
+
+def groups(rows):
+    """Rows by (scenario, robots, variant), in campaign order. Robots is
+    the planned count (the scenario's own when the campaign gives none)."""
+    out = {}
+    for row in rows:
+        out.setdefault(group_key(row), []).append(row)
+    return out
+
+
+def group_stats(key, members):
+    done = [r for r in members if r["state"] == "done"]
+    ok = [r for r in done if r["success"]]
+    times = [r["time_to_home_s"] for r in ok]
+    phases = [r["guide_phase_s"] for r in done
+              if r["guide_phase_s"] is not None]
+    q1, med, q3 = stats.quartiles(times)
+    lo, hi = stats.wilson(len(ok), len(done))
+    return {
+        "scenario": key[0], "robots": key[1], "variant": key[2],
+        "runs": len(members), "done": len(done),
+        "failed": sum(1 for r in members if r["state"] == "failed"),
+        "missing": sum(1 for r in members
+                       if r["state"] not in ("done", "failed")),
+        "successes": len(ok),
+        "success_rate": len(ok) / len(done) if done else float("nan"),
+        "success_ci_lo": lo, "success_ci_hi": hi,
+        "time_median_s": med, "time_q1_s": q1, "time_q3_s": q3,
+        "time_best_s": min(times) if times else float("nan"),
+        "guide_phase_median_s": stats.median(phases),
+        "guides_median": stats.median([r["guides"] for r in done]),
+        "times": times, "phases": phases}
+
+
+def _write_csv(path, columns, rows):
+    tmp = path + ".tmp.%d" % os.getpid()
+    with open(tmp, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(columns)
+        for row in rows:
+            w.writerow([_cell(row.get(c)) for c in columns])
+    os.replace(tmp, path)
+
+
+def _num(v, fmt="%.1f"):
+    return "–" if v is None or (isinstance(v, float) and math.isnan(v)) \
+        else fmt % v
+
+
+def markdown(doc, table, rows, figures):
+    out = ["# Campaign summary", "",
+           "Campaign file: `%s`; %d runs planned." % (
+               doc.get("campaign_file", "?"), len(rows)), "",
+           "Success rate over the runs that finished (time limit or Home), "
+           "with its Wilson 95 % interval; times to Home over the "
+           "successful runs (median, quartiles Q1–Q3, best); guide phase "
+           "(simulated time the last guide took its place) over the runs "
+           "with guides.", "",
+           "| scenario | robots | variant | runs | successes | success "
+           "rate (95 % CI) | median time to Home (s) | Q1–Q3 (s) | best "
+           "(s) | median guide phase (s) | median guides |",
+           "|---|---:|---|---:|---:|---|---:|---|---:|---:|---:|"]
+    for g in table:
+        rate = "–" if not g["done"] else "%.0f %% (%.0f–%.0f %%)" % (
+            100 * g["success_rate"], 100 * g["success_ci_lo"],
+            100 * g["success_ci_hi"])
+        runs_cell = "%d" % g["done"]
+        if g["done"] != g["runs"]:
+            runs_cell = "%d of %d" % (g["done"], g["runs"])
+        out.append("| %s | %s | %s | %s | %d | %s | %s | %s | %s | %s | %s |"
+                   % (g["scenario"], "default" if g["robots"] is None
+                      else g["robots"], g["variant"], runs_cell,
+                      g["successes"], rate, _num(g["time_median_s"]),
+                      "–" if math.isnan(g["time_q1_s"]) else
+                      "%.1f–%.1f" % (g["time_q1_s"], g["time_q3_s"]),
+                      _num(g["time_best_s"]),
+                      _num(g["guide_phase_median_s"]),
+                      _num(g["guides_median"], "%g")))
+    failed = [r for r in rows if r["state"] == "failed"]
+    missing = [r for r in rows if r["state"] not in ("done", "failed")]
+    if failed:
+        out += ["", "## Failed runs (not counted as \"no success\")", ""]
+        for r in failed:
+            out.append("- `%s`: exit status %s, log `%s`"
+                       % (r["run"], r["exit_code"], r["log"]))
+    if missing:
+        out += ["", "%d runs are not done yet (missing or interrupted): "
+                "`sil_campaign run` again resumes them." % len(missing)]
+    if figures:
+        out += ["", "## Figures", ""]
+        for title, rel in figures:
+            out.append("![%s](%s)" % (title, rel))
+            out.append("")
+    return "\n".join(out).rstrip() + "\n"
+
+
+def summarize(root, with_figures=True):
+    """Write the CSVs, the Markdown and the figures; return the group
+    table (list of dicts)."""
+    doc, rows = collect(root)
+    fw_columns = []
+    for row in rows:
+        for k in row:
+            if k.startswith("fw.") and k not in fw_columns:
+                fw_columns.append(k)
+    _write_csv(os.path.join(root, "runs.csv"), RUN_COLUMNS + fw_columns,
+               rows)
+    table = [group_stats(k, m) for k, m in groups(rows).items()]
+    _write_csv(os.path.join(root, "summary.csv"), GROUP_COLUMNS, table)
+    figures = []
+    if with_figures:
+        from . import figures as fig_mod
+        figures = fig_mod.draw_all(root, table)
+    text = markdown(doc, table, rows, figures)
+    tmp = os.path.join(root, "summary.md.tmp.%d" % os.getpid())
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, os.path.join(root, "summary.md"))
+    return table
