@@ -12,7 +12,7 @@ all: sil
 
 help:
 	@echo "make deps          install the Debian packages the build needs (apt-get)"
-	@echo "make sil           build the simulator, leave ./sil_run here"
+	@echo "make sil           build the simulator, leave ./sil_run and ./sil_campaign here"
 	@echo "make test          build and run every test (host, sanitizers, robot under QEMU)"
 	@echo "make korebot       cross-build the robot binary khepera_fw into $(BUILD_ARM)/"
 	@echo "make test-korebot  cross-build the robot-side tests and run them under qemu-arm"
@@ -28,7 +28,8 @@ build: deps
 
 sil: build
 	@if [ -x $(BUILD)/sil/run/sil_run ]; then ln -sf $(BUILD)/sil/run/sil_run sil_run; \
-	 echo "./sil_run is ready"; else echo "sil_run is not built yet"; fi
+	 ln -sf tools/campaign/sil_campaign sil_campaign; \
+	 echo "./sil_run and ./sil_campaign are ready"; else echo "sil_run is not built yet"; fi
 
 test-host: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -64,4 +65,4 @@ bench: build
 	 else echo "sil_bench is not built yet"; fi
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM) sil_run
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM) sil_run sil_campaign

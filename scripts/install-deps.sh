@@ -5,7 +5,8 @@ set -eu
 
 packages="cmake make gcc pkg-config libode-dev libyaml-dev liblcm-dev liblcm-bin
 libglib2.0-dev libcmocka-dev libosmesa6-dev libpng-dev
-gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user-static"
+gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user-static
+python3 python3-yaml python3-numpy python3-matplotlib slurm-wlm munge"
 
 missing=""
 for p in $packages; do

@@ -48,6 +48,20 @@ if(KHEPERA_PLATFORM STREQUAL "sil")
       add_subdirectory(sil/${part})
     endif()
   endforeach()
+  # sil_campaign (Python, Debian's /usr/bin/python3): its unit tests with
+  # a fake sil_run and the built one, and a real private Slurm cluster.
+  set(campaign_dir ${PROJECT_SOURCE_DIR}/tools/campaign)
+  add_test(NAME sil_campaign_unit
+           COMMAND /usr/bin/python3 -m unittest discover -s ${campaign_dir}/tests
+                   -t ${campaign_dir})
+  set_tests_properties(sil_campaign_unit PROPERTIES LABELS no-sanitize TIMEOUT 600
+                       ENVIRONMENT "SIL_RUN=$<TARGET_FILE:sil_run>;MPLBACKEND=Agg")
+  add_test(NAME sil_campaign_slurm
+           COMMAND sh ${campaign_dir}/tests/slurm_cluster_test.sh
+                   ${campaign_dir}/sil_campaign $<TARGET_FILE:sil_run>
+                   ${PROJECT_SOURCE_DIR}/scenarios/exp1.yaml)
+  set_tests_properties(sil_campaign_slurm PROPERTIES LABELS no-sanitize TIMEOUT 900
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 elseif(KHEPERA_PLATFORM STREQUAL "korebot")
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/korebot/CMakeLists.txt)
     add_subdirectory(korebot)

@@ -26,6 +26,15 @@ static const struct report_robot_final finals[] = {
 	{ 2, NULL, NAN, 4, INFINITY, false },
 };
 
+static const double spacing[] = { 0.3 };
+static const double pwm[] = { 440 };
+static const double table[] = { -20000, 40000, 0.1, 2.5 };
+static const struct report_param params[] = {
+	{ "guide_spacing_m", 1, 1, spacing, true },
+	{ "cruise_pwm", 1, 1, pwm, false },
+	{ "weights", 2, 2, table, true },
+};
+
 static struct report_result known_result(void)
 {
 	struct report_result r = {
@@ -42,6 +51,10 @@ static struct report_result known_result(void)
 		.wall_time_s = 4.5,
 		.real_time_factor = 812.5 / 4.5,
 		.robots_final = finals,
+		.time_limit_s = 900,
+		.firmware_preset = "thesis",
+		.param_count = 3,
+		.params = params,
 	};
 
 	return r;
@@ -70,7 +83,17 @@ static const char known_json[] =
 	"\"y\": 0.1, \"yaw\": 0, \"guide\": false},\n"
 	"    {\"id\": 2, \"state\": null, \"x\": null, \"y\": 4, "
 	"\"yaw\": null, \"guide\": false}\n"
-	"  ]\n"
+	"  ],\n"
+	"  \"time_limit_s\": 900,\n"
+	"  \"firmware_preset\": \"thesis\",\n"
+	"  \"firmware\": {\n"
+	"    \"guide_spacing_m\": 0.3,\n"
+	"    \"cruise_pwm\": 440,\n"
+	"    \"weights\": [\n"
+	"      [-20000, 40000],\n"
+	"      [0.1, 2.5]\n"
+	"    ]\n"
+	"  }\n"
 	"}\n";
 
 static char *write_and_read(const char *dir, const struct report_result *r)
@@ -116,6 +139,7 @@ static void test_nulls_when_not_reached(void **state)
 		.guide_count = 0,
 		.wall_time_s = NAN,
 		.real_time_factor = INFINITY,
+		.time_limit_s = 10,
 	};
 	char *text;
 
@@ -137,7 +161,10 @@ static void test_nulls_when_not_reached(void **state)
 			    "  },\n"
 			    "  \"wall_time_s\": null,\n"
 			    "  \"real_time_factor\": null,\n"
-			    "  \"robots_final\": []\n"
+			    "  \"robots_final\": [],\n"
+			    "  \"time_limit_s\": 10,\n"
+			    "  \"firmware_preset\": null,\n"
+			    "  \"firmware\": {}\n"
 			    "}\n");
 	free(text);
 

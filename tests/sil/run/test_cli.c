@@ -69,6 +69,27 @@ static void expect_error(int argc, const char **argv, const char *needle)
 		fail_msg("message '%s' lacks '%s'", err, needle);
 }
 
+static void firmware_options(void **state)
+{
+	const char *argv[] = { "sil_run", "exp.yaml", "--set", "cruise_pwm=300",
+			       "--preset", "thesis", "--set",
+			       "guide_spacing_m=3", "--print-params" };
+	const char *no_value[] = { "sil_run", "exp.yaml", "--set",
+				   "cruise_pwm" };
+	const char *no_name[] = { "sil_run", "exp.yaml", "--set", "=3" };
+
+	(void)state;
+	assert_int_equal(parse(9, argv), 0);
+	assert_int_equal(cli.set_count, 2);
+	assert_string_equal(cli.sets[0], "cruise_pwm=300");
+	assert_string_equal(cli.sets[1], "guide_spacing_m=3");
+	assert_string_equal(cli.preset, "thesis");
+	assert_int_equal(cli.print_params, 1);
+	expect_error(4, no_value, "--set: expected NAME=VALUE, not "
+		     "'cruise_pwm'");
+	expect_error(4, no_name, "--set: expected NAME=VALUE");
+}
+
 static void mistakes_are_named(void **state)
 {
 	const char *none[] = { "sil_run" };
@@ -103,6 +124,7 @@ int main(void)
 		cmocka_unit_test(defaults),
 		cmocka_unit_test(help_needs_no_scenario),
 		cmocka_unit_test(mistakes_are_named),
+		cmocka_unit_test(firmware_options),
 	};
 
 	return cmocka_run_group_tests_name("sil_run command line", tests, NULL,

@@ -142,9 +142,12 @@ def state_of(root, run):
     if r is not None:
         return "done", r
     st = read_status(root, run)
-    if st is None:
+    # "done" without a matching result.json: removed, or from other
+    # parameters; either way the run is to be done again.
+    if st is None or st.get("state") not in ("failed", "interrupted",
+                                             "started"):
         return "missing", None
-    return st.get("state", "missing"), None
+    return st["state"], None
 
 
 # sil_run's exit status: 0 Home, 1 time limit (both a finished run),

@@ -49,7 +49,8 @@ def collect(root):
                else None,
                "log": status.get("log") if state in ("failed",
                                                     "interrupted") else None,
-               "firmware_preset": run["firmware_preset"]}
+               "firmware_preset": run["firmware_preset"],
+               "planned_robots": run["robots"]}
         if result is not None:
             row.update({
                 "robots": result["robots"],
@@ -71,7 +72,7 @@ def collect(root):
 
 
 def group_key(row):
-    return (row["scenario"], row["robots"], row["variant"])
+    return (row["scenario"], row["planned_robots"], row["variant"])
 
 
 def groups(rows):

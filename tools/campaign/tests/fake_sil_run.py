@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""A stand-in for sil_run in sil_campaign's tests: --print-params prints
+a small parameter set; a run writes a result.json whose success and time
+follow from the seed (success when the seed is odd, at 100 * seed s).
+FAKE_FAIL_SEED makes that seed exit 3 without results; FAKE_HANG_SEED
+makes that seed wait for SIGINT (then exit 130, results marked
+interrupted). Every run appends its seed to $FAKE_LOG."""
+import json
+import os
+import signal
+import sys
+import time
+
+args = sys.argv[1:]
+
+
+def opt(name, default=None):
+    return args[args.index(name) + 1] if name in args else default
+
+
+params = {"cruise_pwm": 440, "guide_spacing_m": 3.5}
+preset = opt("--preset", "default")
+for i, a in enumerate(args):
+    if a == "--set":
+        k, v = args[i + 1].split("=", 1)
+        if k not in params:
+            sys.stderr.write("--set %s: unknown firmware parameter '%s'\n"
+                             % (args[i + 1], k))
+            sys.exit(2)
+        params[k] = json.loads(v)
+if "--print-params" in args:
+    print(json.dumps({"firmware_preset": preset, "firmware": params}))
+    sys.exit(0)
+seed = int(opt("--seed", "1"))
+out = opt("--out")
+if os.environ.get("FAKE_LOG"):
+    with open(os.environ["FAKE_LOG"], "a") as f:
+        f.write("%d\n" % seed)
+interrupted = False
+if str(seed) == os.environ.get("FAKE_HANG_SEED"):
+    stop = []
+    signal.signal(signal.SIGINT, lambda *_: stop.append(1))
+    with open(os.path.join(out, "hanging"), "w"):
+        pass
+    while not stop:
+        time.sleep(0.05)
+    interrupted = True
+if str(seed) == os.environ.get("FAKE_FAIL_SEED"):
+    sys.stderr.write("fake: the camera failed\n")
+    sys.exit(3)
+until = float(opt("--until", "3600"))
+success = seed % 2 == 1 and 100 * seed <= until and not interrupted
+r = {"scenario": args[0], "seed": seed,
+     "robots": int(opt("--robots", "6")), "success": success,
+     "interrupted": interrupted,
+     "sim_time_s": 100.0 * seed if success else until,
+     "time_to_home_s": 100.0 * seed if success else None,
+     "guide_phase_s": 10.0 * seed, "guides": {"count": seed % 3,
+                                              "positions": []},
+     "wall_time_s": 0.01, "real_time_factor": 1000.0, "robots_final": [],
+     "time_limit_s": until, "firmware_preset": preset, "firmware": params}
+with open(os.path.join(out, "result.json"), "w") as f:
+    json.dump(r, f)
+print("fake: done")
+sys.exit(130 if interrupted else 0 if success else 1)

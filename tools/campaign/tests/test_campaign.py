@@ -1,0 +1,245 @@
+"""sil_campaign as a user runs it, with a fake sil_run (fake_sil_run.py)
+whose results follow from the seed: run, resume, a failed run, Ctrl-C,
+another campaign's folder, bad parameters, summary and figures."""
+import csv
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import textwrap
+import time
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SIL_CAMPAIGN = os.path.join(os.path.dirname(HERE), "sil_campaign")
+FAKE = os.path.join(HERE, "fake_sil_run.py")
+
+
+class CampaignTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.d = self.tmp.name
+        with open(os.path.join(self.d, "exp.yaml"), "w") as f:
+            f.write("arena: {}\n")
+        self.log = os.path.join(self.d, "fake.log")
+        self.env = dict(os.environ, FAKE_LOG=self.log)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def campaign(self, text):
+        path = os.path.join(self.d, "camp.yaml")
+        with open(path, "w") as f:
+            f.write(textwrap.dedent(text))
+        return path
+
+    def sil_campaign(self, *args, env=None):
+        return subprocess.run([SIL_CAMPAIGN] + list(args) +
+                              (["--sil-run", FAKE] if args[0] == "run"
+                               else []),
+                              capture_output=True, text=True,
+                              env=env or self.env, timeout=120)
+
+    def seeds_run(self):
+        with open(self.log) as f:
+            return sorted(int(x) for x in f.read().split())
+
+    def test_run_resume_summary(self):
+        camp = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2, 4]
+            seeds: 1-3
+            until: 250
+            variants:
+              - {name: ours}
+              - {name: wide, firmware: {guide_spacing_m: 5}}
+            """)
+        out = os.path.join(self.d, "out")
+        p = self.sil_campaign("run", camp, "--out", out, "-j", "2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("12 of 12 runs done, 4 successes", p.stdout)
+        self.assertEqual(len(self.seeds_run()), 12)
+        self.assertIn("[12/12]", p.stderr)  # one line per run, no TTY
+        # Resume: nothing to redo.
+        p = self.sil_campaign("run", camp, "--out", out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("12 of 12 runs already done, 0 to run", p.stderr)
+        self.assertEqual(len(self.seeds_run()), 12)
+        # A removed result is redone, and only it.
+        os.unlink(os.path.join(out, "runs", "exp-r4-wide-s2", "result.json"))
+        p = self.sil_campaign("run", camp, "--out", out)
+        self.assertEqual(self.seeds_run().count(2), 5)
+        self.assertEqual(len(self.seeds_run()), 13)
+
+        p = self.sil_campaign("summary", out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(out, "summary.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([(r["robots"], r["variant"]) for r in rows],
+                         [("2", "ours"), ("2", "wide"), ("4", "ours"),
+                          ("4", "wide")])
+        # Seeds 1..3 until 250: seed 1 succeeds at 100 s, seed 3 would
+        # need 300 s; seed 2 never does.
+        self.assertEqual(rows[0]["successes"], "1")
+        self.assertEqual(rows[0]["done"], "3")
+        self.assertEqual(rows[0]["time_median_s"], "100.0")
+        self.assertEqual(rows[0]["time_best_s"], "100.0")
+        self.assertAlmostEqual(float(rows[0]["success_rate"]), 1 / 3)
+        self.assertAlmostEqual(float(rows[0]["success_ci_lo"]), 0.0615,
+                               places=4)
+        self.assertEqual(rows[0]["guide_phase_median_s"], "20.0")
+        with open(os.path.join(out, "runs.csv")) as f:
+            runs = list(csv.DictReader(f))
+        self.assertEqual(len(runs), 12)
+        wide = [r for r in runs if r["variant"] == "wide"][0]
+        self.assertEqual(wide["fw.guide_spacing_m"], "5")
+        self.assertEqual(wide["fw.cruise_pwm"], "440")
+        for name in ("time_to_home.png", "success_rate.png",
+                     "guide_phase.png"):
+            with open(os.path.join(out, "figures", name), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        self.assertIn("| exp | 2 | ours | 3 | 1 | 33 % (6–79 %) | 100.0 |",
+                      md)
+        p = self.sil_campaign("status", out)
+        self.assertIn("done        12 (4 successes)", p.stdout)
+
+    def test_failed_run_is_recorded_with_its_log(self):
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-3\n")
+        out = os.path.join(self.d, "out")
+        env = dict(self.env, FAKE_FAIL_SEED="2")
+        p = self.sil_campaign("run", camp, "--out", out, env=env)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("1 FAILED", p.stdout)
+        p = self.sil_campaign("summary", out, "--no-figures")
+        self.assertEqual(p.returncode, 1)
+        with open(os.path.join(out, "summary.csv")) as f:
+            row = list(csv.DictReader(f))[0]
+        self.assertEqual((row["runs"], row["done"], row["failed"],
+                          row["successes"]), ("3", "2", "1", "2"))
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        self.assertIn("`exp-rS-default-s2`: exit status 3, log "
+                      "`runs/exp-rS-default-s2/run.log`", md)
+        with open(os.path.join(out, "runs", "exp-rS-default-s2",
+                               "run.log")) as f:
+            self.assertIn("fake: the camera failed", f.read())
+        p = self.sil_campaign("status", out)
+        self.assertIn("failed      1", p.stdout)
+        # Resume redoes the failed run only.
+        p = self.sil_campaign("run", camp, "--out", out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(self.seeds_run(), [1, 2, 2, 3])
+
+    def test_interrupt_then_resume(self):
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-4\n")
+        out = os.path.join(self.d, "out")
+        env = dict(self.env, FAKE_HANG_SEED="3")
+        proc = subprocess.Popen([SIL_CAMPAIGN, "run", camp, "--out", out,
+                                 "-j", "1", "--sil-run", FAKE], env=env,
+                                stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        hang = os.path.join(out, "runs", "exp-rS-default-s3", "hanging")
+        deadline = time.monotonic() + 60
+        while not os.path.exists(hang) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(os.path.exists(hang), "seed 3 never started")
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+        self.assertEqual(proc.returncode, 130, err)
+        self.assertIn("interrupted; the same command resumes", err)
+        self.assertEqual(self.seeds_run(), [1, 2, 3])
+        p = self.sil_campaign("run", camp, "--out", out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("2 of 4 runs already done, 2 to run", p.stderr)
+        self.assertEqual(self.seeds_run(), [1, 2, 3, 3, 4])
+
+    def test_folder_of_another_campaign_is_refused(self):
+        out = os.path.join(self.d, "out")
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1\n")
+        self.assertEqual(self.sil_campaign("run", camp, "--out",
+                                           out).returncode, 0)
+        other = os.path.join(self.d, "other.yaml")
+        with open(other, "w") as f:
+            f.write("scenarios: [exp.yaml]\nseeds: 2\n")
+        p = self.sil_campaign("run", other, "--out", out)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("holds another campaign (made from %s)" % camp,
+                      p.stderr)
+        self.campaign("scenarios: [exp.yaml]\nseeds: 1-2\n")
+        p = self.sil_campaign("run", camp, "--out", out)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("made from an earlier version of", p.stderr)
+
+    def test_bad_parameter_points_into_the_campaign_file(self):
+        camp = self.campaign("""\
+            scenarios: [exp.yaml]
+            seeds: 1
+            variants:
+              - name: typo
+                firmware: {cruise_pwm: 300, guide_spacin: 2}
+            """)
+        p = self.sil_campaign("run", camp, "--out",
+                              os.path.join(self.d, "out"))
+        self.assertEqual(p.returncode, 2)
+        self.assertEqual(p.stderr.strip(),
+                         "%s:5:33: variant 'typo': unknown firmware "
+                         "parameter 'guide_spacin'" % camp)
+        self.assertFalse(os.path.exists(os.path.join(self.d, "out")))
+
+    def test_help_everywhere(self):
+        for verb in ([], ["run"], ["summary"], ["status"]):
+            p = subprocess.run([SIL_CAMPAIGN] + verb + ["--help"],
+                               capture_output=True, text=True)
+            self.assertEqual(p.returncode, 0)
+            self.assertIn("usage: sil_campaign", p.stdout)
+
+    def test_not_a_campaign_folder(self):
+        p = self.sil_campaign("summary", self.d)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("is not a campaign folder", p.stderr)
+
+
+@unittest.skipUnless(os.environ.get("SIL_RUN"), "SIL_RUN not set (CTest "
+                     "sets it to the built sil_run)")
+class RealSilRunTest(unittest.TestCase):
+    """Against the real sil_run: its parameters reach result.json, and a
+    bad --set value comes back as the campaign file's position."""
+
+    def test_short_campaign(self):
+        scen = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+            HERE))), "scenarios", "exp1.yaml")
+        with tempfile.TemporaryDirectory() as d:
+            camp = os.path.join(d, "camp.yaml")
+            with open(camp, "w") as f:
+                f.write("scenarios: [%s]\nrobots: [2]\nseeds: 1\nuntil: 1\n"
+                        "variants:\n  - {name: thesis, preset: thesis}\n"
+                        "  - {name: bad, firmware: {cruise_pwm: 5000}}\n"
+                        % scen)
+            p = subprocess.run([SIL_CAMPAIGN, "run", camp, "--out",
+                                os.path.join(d, "out")],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("%s:7:28: variant 'bad': firmware.cruise_pwm must "
+                          "be >= 0 and <= 1000, not 5000" % camp, p.stderr)
+            with open(camp, "w") as f:
+                f.write("scenarios: [%s]\nrobots: [2]\nseeds: 1\nuntil: 1\n"
+                        "variants:\n  - {name: thesis, preset: thesis}\n"
+                        % scen)
+            p = subprocess.run([SIL_CAMPAIGN, "run", camp, "--out",
+                                os.path.join(d, "out")],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            import json
+            with open(os.path.join(d, "out", "runs", "exp1-r2-thesis-s1",
+                                   "result.json")) as f:
+                r = json.load(f)
+            self.assertEqual(r["firmware_preset"], "thesis")
+            self.assertEqual(r["firmware"]["abandon_on_any_robot"], 1)
+            self.assertEqual(r["time_limit_s"], 1)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,32 @@
+"""Wilson intervals and quartiles against values worked out by hand."""
+import math
+import unittest
+
+from campaign import stats
+
+
+class StatsTest(unittest.TestCase):
+    def test_wilson_half(self):
+        lo, hi = stats.wilson(5, 10)
+        # p = 0.5, n = 10, z = 1.96: 0.5 -/+ 0.2634
+        self.assertAlmostEqual(lo, 0.2366, places=4)
+        self.assertAlmostEqual(hi, 0.7634, places=4)
+
+    def test_wilson_ends_are_exact(self):
+        self.assertEqual(stats.wilson(0, 10)[0], 0.0)
+        self.assertAlmostEqual(stats.wilson(0, 10)[1], 0.2775, places=4)
+        self.assertEqual(stats.wilson(10, 10)[1], 1.0)
+        self.assertAlmostEqual(stats.wilson(10, 10)[0], 0.7225, places=4)
+        self.assertAlmostEqual(stats.wilson(45, 50)[0], 0.7864, places=4)
+
+    def test_wilson_empty(self):
+        self.assertTrue(all(math.isnan(v) for v in stats.wilson(0, 0)))
+
+    def test_quartiles(self):
+        self.assertEqual(stats.quartiles([4, 1, 3, 2]), (1.75, 2.5, 3.25))
+        self.assertEqual(stats.quartiles([7]), (7.0, 7.0, 7.0))
+        self.assertTrue(all(math.isnan(v) for v in stats.quartiles([])))
+
+
+if __name__ == "__main__":
+    unittest.main()
