@@ -1,57 +1,40 @@
 #!/bin/sh
-# Run one scenario for many seeds (and robot counts) and print one CSV row
-# per run; every run's full output stays in OUT/<scenario>-<robots>r-s<seed>/.
+# The old command line, now a thin call of sil_campaign (docs/campaigns.md):
+# one scenario, robot counts and seeds become a campaign in OUT (resumable:
+# the same command again skips the runs already done), then its summary
+# (OUT/summary.md, OUT/figures/); prints OUT/runs.csv, one row per run.
 #
 #   scripts/run-experiments.sh [-j JOBS] [-o OUT] SCENARIO.yaml ROBOTS SEED...
 #   scripts/run-experiments.sh -j 2 scenarios/exp2.yaml 8 1 2 3 4 5
 #
-# ROBOTS may be a comma-separated list (1,2,3,6,12). Needs ./sil_run (make sil).
+# ROBOTS may be a comma-separated list (1,2,3,6,12). Needs make sil.
 set -eu
 
-jobs=1
+jobs=
 out=results
 while getopts "j:o:h" opt; do
 	case $opt in
 	j) jobs=$OPTARG ;;
 	o) out=$OPTARG ;;
-	*) sed -n '2,9p' "$0"; exit 2 ;;
+	*) sed -n '2,10p' "$0"; exit 2 ;;
 	esac
 done
 shift $((OPTIND - 1))
-[ $# -ge 3 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
-scenario=$1
-robot_list=$2
+[ $# -ge 3 ] || { sed -n '2,10p' "$0" >&2; exit 2; }
+scenario=$(readlink -f "$1")
+robots=$2
 shift 2
-sil_run=${SIL_RUN:-./sil_run}
-[ -x "$sil_run" ] || { echo "run-experiments: $sil_run not found (make sil)" >&2; exit 2; }
-[ -f "$scenario" ] || { echo "run-experiments: $scenario: no such file" >&2; exit 2; }
-name=$(basename "$scenario" .yaml)
+here=$(dirname "$0")
+campaign=${SIL_CAMPAIGN:-$here/../tools/campaign/sil_campaign}
 mkdir -p "$out"
-
-# One field of a result.json written by sil_run (flat keys only).
-field() {
-	sed -n "s/^  \"$2\": \\([^,]*\\),*\$/\\1/p" "$1" | head -n 1
-}
-
-echo "scenario,robots,seed,success,time_to_home_s,guide_phase_s,guides,sim_time_s,wall_time_s"
-for robots in $(echo "$robot_list" | tr ',' ' '); do
-	for seed in "$@"; do
-		echo "$robots $seed"
-	done
-done | xargs -P "$jobs" -n 2 sh -c '
-	# $0 out, $1 name, $2 sil_run, $3 scenario, $4 robots, $5 seed
-	dir="$0/$1-${4}r-s$5"
-	"$2" "$3" --robots "$4" --seed "$5" --quiet --out "$dir" > "$dir.log" 2>&1 || true
-' "$out" "$name" "$sil_run" "$scenario"
-
-for robots in $(echo "$robot_list" | tr ',' ' '); do
-	for seed in "$@"; do
-		r="$out/$name-${robots}r-s$seed/result.json"
-		if [ ! -f "$r" ]; then
-			echo "$name,$robots,$seed,error,,,,,"
-			continue
-		fi
-		guides=$(sed -n 's/^    "count": \([0-9]*\),*$/\1/p' "$r" | head -n 1)
-		echo "$name,$robots,$seed,$(field "$r" success),$(field "$r" time_to_home_s),$(field "$r" guide_phase_s),$guides,$(field "$r" sim_time_s),$(field "$r" wall_time_s)"
-	done
-done
+seeds=$(echo "$@" | tr ' ' ',')
+file="$out/$(basename "$scenario" .yaml)-campaign.yaml"
+printf 'scenarios: [%s]\nrobots: [%s]\nseeds: [%s]\n' "$scenario" \
+	"$robots" "$seeds" > "$file"
+rc=0
+"$campaign" run "$file" --out "$out/$(basename "$file" .yaml)" \
+	${jobs:+-j "$jobs"} ${SIL_RUN:+--sil-run "$SIL_RUN"} >&2 || rc=$?
+[ "$rc" -eq 130 ] && exit 130
+"$campaign" summary "$out/$(basename "$file" .yaml)" >&2 || true
+cat "$out/$(basename "$file" .yaml)/runs.csv"
+exit "$rc"

@@ -51,6 +51,9 @@ def run_missing(root, runs, sil_run, jobs, out=None):
         raise KeyboardInterrupt
 
     old_term = signal.signal(signal.SIGTERM, on_term)
+    # Started in the background by a shell, SIGINT comes ignored: Ctrl-C
+    # and kill -INT must still stop the campaign cleanly.
+    old_int = signal.signal(signal.SIGINT, signal.default_int_handler)
     pool = futures.ThreadPoolExecutor(max_workers=max(1, jobs))
     pending = {pool.submit(one, run) for run in todo}
     failed = 0
@@ -74,10 +77,12 @@ def run_missing(root, runs, sil_run, jobs, out=None):
         pool.shutdown(wait=True)
         prog.end()
         signal.signal(signal.SIGTERM, old_term)
+        signal.signal(signal.SIGINT, old_int)
         raise Interrupted()
     pool.shutdown(wait=True)
     prog.end()
     signal.signal(signal.SIGTERM, old_term)
+    signal.signal(signal.SIGINT, old_int)
     return prog.done, prog.ok, failed
 
 
