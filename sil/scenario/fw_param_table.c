@@ -138,25 +138,31 @@ void fw_param_put(struct fw_params *p, const struct fw_param_desc *d,
 		  size_t i, double v)
 {
 	unsigned char *at = (unsigned char *)p + d->offset;
-	int16_t s16 = (int16_t)v;
-	uint16_t u16 = (uint16_t)v;
-	uint8_t u8 = (uint8_t)v;
-	float f = (float)v;
+	int16_t s16;
+	uint16_t u16;
+	uint8_t u8;
+	float f;
 
+	/* Convert only to the field's own type: v is in its range. */
 	switch (d->type) {
 	case FW_PARAM_INT16:
+		s16 = (int16_t)v;
 		memcpy(at, &s16, sizeof(s16));
 		break;
 	case FW_PARAM_UINT16:
+		u16 = (uint16_t)v;
 		memcpy(at, &u16, sizeof(u16));
 		break;
 	case FW_PARAM_UINT8:
+		u8 = (uint8_t)v;
 		memcpy(at, &u8, sizeof(u8));
 		break;
 	case FW_PARAM_FLOAT:
+		f = (float)v;
 		memcpy(at, &f, sizeof(f));
 		break;
 	default:
+		f = (float)v;
 		memcpy(at + i * sizeof(float), &f, sizeof(f));
 		break;
 	}

@@ -206,8 +206,10 @@ def cmd_status(a):
         print("  (squeue failed: queued/running not known)")
     for r in failed:
         st = runs_mod.read_status(a.dir, r) or {}
-        print("  FAILED %s: exit status %s, log %s"
-              % (r["id"], st.get("exit_code"),
+        code = st.get("exit_code")
+        print("  FAILED %s: %s, log %s"
+              % (r["id"], "exit status %s" % code if code is not None
+                 else "sil_run did not start",
                  os.path.join(a.dir, st.get("log", "?"))))
     return EXIT_FAILED_RUNS if failed else EXIT_OK
 

@@ -93,6 +93,7 @@ def _boxes(table, field, title, ylabel, empty_text, path):
             lo, hi = ax.get_ylim()
             ax.set_ylim(min(0, lo) - 0.08 * (hi - min(0, lo)), hi)
         else:
+            ax.set_yticks([])
             ax.text(0.5, 0.5, empty_text, transform=ax.transAxes,
                     ha="center", va="center", color="grey")
     handles = [Patch(facecolor=COLOURS[i % len(COLOURS)], alpha=0.45,

@@ -157,8 +157,10 @@ def markdown(doc, table, rows, figures):
     if failed:
         out += ["", "## Failed runs (not counted as \"no success\")", ""]
         for r in failed:
-            out.append("- `%s`: exit status %s, log `%s`"
-                       % (r["run"], r["exit_code"], r["log"]))
+            out.append("- `%s`: %s, log `%s`"
+                       % (r["run"], "exit status %s" % r["exit_code"]
+                          if r["exit_code"] is not None
+                          else "sil_run did not start", r["log"]))
     if missing:
         out += ["", "%d runs are not done yet (missing or interrupted): "
                 "`sil_campaign run` again resumes them." % len(missing)]
