@@ -80,9 +80,11 @@ static void write_params(struct json_writer *w, const char *preset,
 		json_begin_array(w, false);
 		for (row = 0; row < p->rows; row++) {
 			json_begin_array(w, true);
-			for (col = 0; col < p->cols; col++)
-				write_param_value(w, p,
-						  p->values[row * p->cols + col]);
+			for (col = 0; col < p->cols; col++) {
+				size_t at = row * p->cols + col;
+
+				write_param_value(w, p, p->values[at]);
+			}
 			json_end_array(w);
 		}
 		json_end_array(w);

@@ -87,11 +87,10 @@ static int read_weights(struct yaml_ctx *ctx, yaml_node_t *node,
 		if (yaml_read_list(ctx, row, what, &cols))
 			return -1;
 		if (cols != 2)
-			return scenario_error_set(ctx->err, ctx->file,
-						  yaml_src(row),
-						  "%s: expected [motor 1, motor "
-						  "2], found a list of %zu",
-						  what, cols);
+			return scenario_error_set(
+				ctx->err, ctx->file, yaml_src(row),
+				"%s: expected [motor 1, motor 2], found a "
+				"list of %zu", what, cols);
 		for (j = 0; j < 2; j++) {
 			snprintf(what, sizeof(what), "firmware.%s[%zu][%zu]",
 				 d->name, i, j);
