@@ -146,9 +146,9 @@ static void test_bad_sections(void **state)
 		     33, "braitenberg_weights[1]: expected [motor 1, motor 2]");
 	expect_error("fw_weight", BASE
 		     "firmware:\n  braitenberg_weights: [[1, 2], [1, x], "
-		     "[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2]]\n",
-		     6,
-		     37, "braitenberg_weights[1][1]: expected a number");
+		     "[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], "
+		     "[1, 2]]\n", 6, 37,
+		     "braitenberg_weights[1][1]: expected a number");
 	expect_error("fw_twice", BASE
 		     "firmware:\n  cruise_pwm: 1\n  cruise_pwm: 2\n", 7, 3,
 		     "duplicate key 'cruise_pwm'");
