@@ -20,7 +20,7 @@ if [ "$(id -u)" -ne 0 ]; then
 	     "as their user); run make test as root to include it"
 	exit 77
 fi
-for cmd in munged slurmctld slurmd sbatch squeue scontrol; do
+for cmd in munged slurmctld slurmd sbatch squeue sinfo; do
 	if ! command -v "$cmd" >/dev/null 2>&1 &&
 	   [ ! -x "/usr/sbin/$cmd" ]; then
 		echo "FAIL: $cmd is missing (make deps installs slurm-wlm and" \
