@@ -93,8 +93,7 @@ static void write_params(struct json_writer *w, const char *preset,
 }
 
 /* Every firmware parameter the run used, and its time limit. */
-static void write_firmware(struct json_writer *w,
-			   const struct report_result *r)
+static void write_firmware(struct json_writer *w, const struct report_result *r)
 {
 	json_key(w, "time_limit_s");
 	json_number(w, r->time_limit_s);
@@ -102,8 +101,7 @@ static void write_firmware(struct json_writer *w,
 }
 
 /* Build the document; the caller checks json_finish(). */
-static void write_document(struct json_writer *w,
-			   const struct report_result *r)
+static void write_document(struct json_writer *w, const struct report_result *r)
 {
 	size_t i;
 

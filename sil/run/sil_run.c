@@ -91,8 +91,7 @@ int main(int argc, char **argv)
 	sc = scenario_load(cli.scenario_path, &serr);
 	if (sc == NULL)
 		goto bad_scenario;
-	if (cli.preset &&
-	    scenario_firmware_preset(sc, cli.preset, &serr) != 0)
+	if (cli.preset && scenario_firmware_preset(sc, cli.preset, &serr) != 0)
 		goto bad_scenario;
 	for (i = 0; i < cli.set_count; i++)
 		if (scenario_firmware_set(sc, cli.sets[i], &serr) != 0)

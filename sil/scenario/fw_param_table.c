@@ -7,17 +7,20 @@
 
 #include <string.h>
 
-#define ROW(field, type, lo, hi, lo_open, unit)                          \
-	{ #field, type, offsetof(struct fw_params, field),               \
-	  { lo, hi, lo_open, 0, unit } }
+#define ROW(field, type, lo, hi, lo_open, unit) \
+	{ \
+#field, type, offsetof(struct fw_params, field), \
+		{ \
+			lo, hi, lo_open, 0, unit \
+		} \
+	}
 #define PWM(field) ROW(field, FW_PARAM_INT16, 0, HAL_WHEEL_PWM_MAX, 0, "")
-#define SECONDS(field, lo_open) ROW(field, FW_PARAM_FLOAT, 0, 1e7, lo_open, \
-				    " s")
-#define METRES(field, lo_open) ROW(field, FW_PARAM_FLOAT, 0, 100, lo_open, \
-				   " m")
+#define SECONDS(field, lo_open) \
+	ROW(field, FW_PARAM_FLOAT, 0, 1e7, lo_open, " s")
+#define METRES(field, lo_open) ROW(field, FW_PARAM_FLOAT, 0, 100, lo_open, " m")
 #define SHARE(field, lo_open) ROW(field, FW_PARAM_FLOAT, 0, 1, lo_open, "")
-#define RADIANS(field) ROW(field, FW_PARAM_FLOAT, 0, 3.14159265358979, 0, \
-			   " rad")
+#define RADIANS(field) \
+	ROW(field, FW_PARAM_FLOAT, 0, 3.14159265358979, 0, " rad")
 #define SWITCH(field) ROW(field, FW_PARAM_UINT8, 0, 1, 0, "")
 
 const struct fw_param_desc fw_param_table[] = {
@@ -71,9 +74,10 @@ const size_t fw_param_count = sizeof(fw_param_table) /
 			      sizeof(fw_param_table[0]);
 
 /* The table must fit the masks sized FW_PARAM_MAX. */
-typedef char fw_param_table_fits[(sizeof(fw_param_table) /
-				  sizeof(fw_param_table[0]) <= FW_PARAM_MAX) ?
-				 1 : -1];
+typedef char fw_param_table_fits
+	[(sizeof(fw_param_table) / sizeof(fw_param_table[0]) <= FW_PARAM_MAX) ?
+		 1 :
+		 -1];
 
 const struct fw_param_desc *fw_param_find(const char *name)
 {
@@ -134,8 +138,8 @@ double fw_param_get(const struct fw_params *p, const struct fw_param_desc *d,
 	}
 }
 
-void fw_param_put(struct fw_params *p, const struct fw_param_desc *d,
-		  size_t i, double v)
+void fw_param_put(struct fw_params *p, const struct fw_param_desc *d, size_t i,
+		  double v)
 {
 	unsigned char *at = (unsigned char *)p + d->offset;
 	int16_t s16;
@@ -186,13 +190,13 @@ static struct fw_params thesis_params(void)
 {
 	struct fw_params p = fw_params_default();
 
-	p.abandon_on_any_robot = 1;   /* any robot seen with the goal */
-	p.corridor_centre_rad = 0.0f; /* no corridor centring */
-	p.follow_share = 0.0f;        /* no wall following */
-	p.walk_room_bias = 0.0f;      /* turns at walls are random */
-	p.search_timeout_s = 0.0f;    /* pushers never turn explorers */
+	p.abandon_on_any_robot = 1;      /* any robot seen with the goal */
+	p.corridor_centre_rad = 0.0f;    /* no corridor centring */
+	p.follow_share = 0.0f;           /* no wall following */
+	p.walk_room_bias = 0.0f;         /* turns at walls are random */
+	p.search_timeout_s = 0.0f;       /* pushers never turn explorers */
 	p.explore_goal_timeout_s = 0.0f; /* explorers never give up */
-	p.join_when_goal_near = 0;    /* a near goal is approached */
+	p.join_when_goal_near = 0;       /* a near goal is approached */
 	p.guide_wall_clearance_m = 0.0f; /* guides stand anywhere */
 	return p;
 }

@@ -21,7 +21,7 @@ enum fw_param_type {
 };
 
 struct fw_param_desc {
-	const char *name;            /* the field's name in fw_params.h */
+	const char *name; /* the field's name in fw_params.h */
 	enum fw_param_type type;
 	size_t offset;               /* offsetof(struct fw_params, field) */
 	struct scenario_range range; /* of the value (of each weight) */
@@ -48,8 +48,8 @@ double fw_param_get(const struct fw_params *p, const struct fw_param_desc *d,
 
 /* Store v (already checked against d->range, whole for integer types) as
  * element i of d's field in *p. */
-void fw_param_put(struct fw_params *p, const struct fw_param_desc *d,
-		  size_t i, double v);
+void fw_param_put(struct fw_params *p, const struct fw_param_desc *d, size_t i,
+		  double v);
 
 /* Copy d's whole field from *from into *to. */
 void fw_param_copy(struct fw_params *to, const struct fw_params *from,

@@ -61,7 +61,8 @@ static int read_preset(struct yaml_ctx *ctx, yaml_node_t *node,
 					 fw_param_preset_names[i]);
 	return scenario_error_set(ctx->err, ctx->file, yaml_src(node),
 				  "firmware.preset: unknown preset '%s'; "
-				  "known: %s", name, known);
+				  "known: %s",
+				  name, known);
 }
 
 /* The 9 x 2 Braitenberg weights: a list of 9 rows [motor 1, motor 2]. */
@@ -78,8 +79,8 @@ static int read_weights(struct yaml_ctx *ctx, yaml_node_t *node,
 	if (rows != FW_BRAITENBERG_ROWS)
 		return scenario_error_set(ctx->err, ctx->file, yaml_src(node),
 					  "%s: expected %d rows (IR1..IR9) of "
-					  "[motor 1, motor 2], found %zu", what,
-					  FW_BRAITENBERG_ROWS, rows);
+					  "[motor 1, motor 2], found %zu",
+					  what, FW_BRAITENBERG_ROWS, rows);
 	for (i = 0; i < rows; i++) {
 		yaml_node_t *row = yaml_list_item(ctx, node, i);
 
@@ -90,7 +91,8 @@ static int read_weights(struct yaml_ctx *ctx, yaml_node_t *node,
 			return scenario_error_set(
 				ctx->err, ctx->file, yaml_src(row),
 				"%s: expected [motor 1, motor 2], found a "
-				"list of %zu", what, cols);
+				"list of %zu",
+				what, cols);
 		for (j = 0; j < 2; j++) {
 			snprintf(what, sizeof(what), "firmware.%s[%zu][%zu]",
 				 d->name, i, j);
@@ -163,8 +165,9 @@ static int read_section(struct yaml_ctx *ctx, yaml_node_t *node,
 						  "line %d)",
 						  yaml_src(preset_key).line);
 		preset_key = key;
-		if (read_preset(ctx, yaml_document_get_node(ctx->doc,
-							    pair->value), r))
+		if (read_preset(ctx,
+				yaml_document_get_node(ctx->doc, pair->value),
+				r))
 			return -1;
 		/* Fields given earlier (--set after the file) stay. */
 		for (i = 0; i < fw_param_count; i++)
@@ -189,7 +192,8 @@ static int read_section(struct yaml_ctx *ctx, yaml_node_t *node,
 			return scenario_error_set(ctx->err, ctx->file,
 						  yaml_src(key),
 						  "duplicate key '%s' in "
-						  "firmware", d->name);
+						  "firmware",
+						  d->name);
 		seen[i] = 1;
 		if (read_param(ctx, value, d, r))
 			return -1;

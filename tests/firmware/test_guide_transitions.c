@@ -287,10 +287,9 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_gives_up, setup),
 		cmocka_unit_test_setup(
-			explore_for_goal_near_goal_approached_as_thesis,
-			setup),
-		cmocka_unit_test_setup(
-			explore_for_goal_never_gives_up_as_thesis, setup),
+			explore_for_goal_near_goal_approached_as_thesis, setup),
+		cmocka_unit_test_setup(explore_for_goal_never_gives_up_as_thesis,
+				       setup),
 		cmocka_unit_test_setup(approach_goal_abandons_for_robot_in_sight,
 				       setup),
 		cmocka_unit_test_setup(approach_goal_ignores_robot_off_the_line,

@@ -21,10 +21,25 @@ static int parse(int argc, const char **argv)
 
 static void every_option(void **state)
 {
-	const char *argv[] = { "sil_run", "scenarios/exp2.yaml", "--seed", "7",
-			       "--robots", "6", "--until", "90.5", "--out", "o",
-			       "--snapshot-every", "30", "--lcm-log", "l.log",
-			       "--lcm-url", "memq://", "--quiet" };
+	const char *argv[] = {
+		"sil_run",
+		"scenarios/exp2.yaml",
+		"--seed",
+		"7",
+		"--robots",
+		"6",
+		"--until",
+		"90.5",
+		"--out",
+		"o",
+		"--snapshot-every",
+		"30",
+		"--lcm-log",
+		"l.log",
+		"--lcm-url",
+		"memq://",
+		"--quiet"
+	};
 
 	(void)state;
 	assert_int_equal(parse(17, argv), 0);
@@ -71,9 +86,11 @@ static void expect_error(int argc, const char **argv, const char *needle)
 
 static void firmware_options(void **state)
 {
-	const char *argv[] = { "sil_run", "exp.yaml", "--set", "cruise_pwm=300",
-			       "--preset", "thesis", "--set",
-			       "guide_spacing_m=3", "--print-params" };
+	const char *argv[] = {
+		"sil_run",        "exp.yaml",          "--set",
+		"cruise_pwm=300", "--preset",          "thesis",
+		"--set",          "guide_spacing_m=3", "--print-params"
+	};
 	const char *no_value[] = { "sil_run", "exp.yaml", "--set",
 				   "cruise_pwm" };
 	const char *no_name[] = { "sil_run", "exp.yaml", "--set", "=3" };
@@ -85,7 +102,8 @@ static void firmware_options(void **state)
 	assert_string_equal(cli.sets[1], "guide_spacing_m=3");
 	assert_string_equal(cli.preset, "thesis");
 	assert_int_equal(cli.print_params, 1);
-	expect_error(4, no_value, "--set: expected NAME=VALUE, not "
+	expect_error(4, no_value,
+		     "--set: expected NAME=VALUE, not "
 		     "'cruise_pwm'");
 	expect_error(4, no_name, "--set: expected NAME=VALUE");
 }

@@ -15,10 +15,11 @@
 #include "scenario/scenario.h"
 #include "scenario_fixture.h"
 
-#define BASE "arena: {width: 4, height: 4}\n"                              \
-	     "home: {position: [0.5, 0.5]}\n"                                \
-	     "object: {position: [3, 3]}\n"                                  \
-	     "robots: {count: 2, start_area: {min: [1, 1], max: [2, 2]}}\n"
+#define BASE \
+	"arena: {width: 4, height: 4}\n" \
+	"home: {position: [0.5, 0.5]}\n" \
+	"object: {position: [3, 3]}\n" \
+	"robots: {count: 2, start_area: {min: [1, 1], max: [2, 2]}}\n"
 
 static void expect_error(const char *name, const char *yaml, int line,
 			 int column, const char *needle)
@@ -80,8 +81,8 @@ static void test_section_sets_fields(void **state)
 
 static void test_thesis_preset(void **state)
 {
-	struct scenario *sc = fixture_load("fw_thesis", BASE
-					   "firmware: {preset: thesis}\n");
+	struct scenario *sc = fixture_load("fw_thesis",
+					   BASE "firmware: {preset: thesis}\n");
 	const struct fw_params *p = &sc->firmware.params;
 
 	(void)state;
@@ -117,40 +118,41 @@ static void test_preset_then_fields_in_any_order(void **state)
 static void test_bad_sections(void **state)
 {
 	(void)state;
-	expect_error("fw_unknown", BASE "firmware:\n  guide_spacin: 2\n", 6,
-		     3, "unknown firmware parameter 'guide_spacin' (did you "
+	expect_error("fw_unknown", BASE "firmware:\n  guide_spacin: 2\n", 6, 3,
+		     "unknown firmware parameter 'guide_spacin' (did you "
 		     "mean 'guide_spacing_m'?)");
-	expect_error("fw_quoted", BASE "firmware:\n  guide_spacing_m: '3'\n",
-		     6, 20, "firmware.guide_spacing_m: expected a number");
-	expect_error("fw_fraction", BASE
-		     "firmware:\n  abandon_on_any_robot: 0.5\n", 6, 25,
+	expect_error("fw_quoted", BASE "firmware:\n  guide_spacing_m: '3'\n", 6,
+		     20, "firmware.guide_spacing_m: expected a number");
+	expect_error("fw_fraction",
+		     BASE "firmware:\n  abandon_on_any_robot: 0.5\n", 6, 25,
 		     "firmware.abandon_on_any_robot: expected a whole number");
-	expect_error("fw_range", BASE "firmware:\n  cruise_pwm: 1001\n", 6,
-		     15, "firmware.cruise_pwm must be >= 0 and <= 1000, not "
+	expect_error("fw_range", BASE "firmware:\n  cruise_pwm: 1001\n", 6, 15,
+		     "firmware.cruise_pwm must be >= 0 and <= 1000, not "
 		     "1001");
-	expect_error("fw_switch", BASE
-		     "firmware:\n  abandon_on_any_robot: 2\n", 6, 25,
-		     "must be >= 0 and <= 1");
+	expect_error("fw_switch", BASE "firmware:\n  abandon_on_any_robot: 2\n",
+		     6, 25, "must be >= 0 and <= 1");
 	expect_error("fw_negative", BASE "firmware:\n  guide_spacing_m: -1\n",
 		     6, 20, "firmware.guide_spacing_m must be > 0");
 	expect_error("fw_preset", BASE "firmware:\n  preset: thesiss\n", 6, 11,
 		     "unknown preset 'thesiss'; known: default, thesis");
 	expect_error("fw_list", BASE "firmware: [1, 2]\n", 5, 11,
 		     "firmware: expected a mapping");
-	expect_error("fw_rows", BASE
-		     "firmware:\n  braitenberg_weights: [[1, 2]]\n", 6, 24,
+	expect_error("fw_rows",
+		     BASE "firmware:\n  braitenberg_weights: [[1, 2]]\n", 6, 24,
 		     "expected 9 rows (IR1..IR9)");
-	expect_error("fw_cols", BASE
+	expect_error("fw_cols",
+		     BASE
 		     "firmware:\n  braitenberg_weights: [[1, 2], [1], [1, 2],"
-		     " [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2]]\n", 6,
-		     33, "braitenberg_weights[1]: expected [motor 1, motor 2]");
-	expect_error("fw_weight", BASE
-		     "firmware:\n  braitenberg_weights: [[1, 2], [1, x], "
-		     "[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], "
-		     "[1, 2]]\n", 6, 37,
-		     "braitenberg_weights[1][1]: expected a number");
-	expect_error("fw_twice", BASE
-		     "firmware:\n  cruise_pwm: 1\n  cruise_pwm: 2\n", 7, 3,
+		     " [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2]]\n",
+		     6, 33,
+		     "braitenberg_weights[1]: expected [motor 1, motor 2]");
+	expect_error("fw_weight",
+		     BASE "firmware:\n  braitenberg_weights: [[1, 2], [1, x], "
+			  "[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], "
+			  "[1, 2]]\n",
+		     6, 37, "braitenberg_weights[1][1]: expected a number");
+	expect_error("fw_twice",
+		     BASE "firmware:\n  cruise_pwm: 1\n  cruise_pwm: 2\n", 7, 3,
 		     "duplicate key 'cruise_pwm'");
 }
 
@@ -167,20 +169,24 @@ static void test_set_option(void **state)
 	assert_true(sc->firmware.params.guide_spacing_m == 2.5f);
 	assert_int_equal(scenario_firmware_set(sc, "cruise_pwm=350", &err), 0);
 	assert_int_equal(sc->firmware.params.cruise_pwm, 350);
-	assert_int_equal(scenario_firmware_set(
-		sc, "braitenberg_weights=[[0,1],[0,1],[0,1],[0,1],[0,1],"
-		"[0,1],[0,1],[0,1],[0,7]]", &err), 0);
+	assert_int_equal(
+		scenario_firmware_set(
+			sc,
+			"braitenberg_weights=[[0,1],[0,1],[0,1],[0,1],[0,1],"
+			"[0,1],[0,1],[0,1],[0,7]]",
+			&err),
+		0);
 	assert_true(sc->firmware.params.braitenberg_weights[8][1] == 7.0f);
 
 	assert_int_equal(scenario_firmware_set(sc, "cruise_pwm=2000", &err),
 			 -1);
 	scenario_error_format(&err, msg, sizeof(msg));
 	assert_string_equal(msg, "--set cruise_pwm=2000: firmware.cruise_pwm "
-			    "must be >= 0 and <= 1000, not 2000");
+				 "must be >= 0 and <= 1000, not 2000");
 	assert_int_equal(sc->firmware.params.cruise_pwm, 350); /* unchanged */
 	assert_int_equal(scenario_firmware_set(sc, "nosuch=1", &err), -1);
 	assert_non_null(strstr(err.message, "unknown firmware parameter "
-			       "'nosuch'"));
+					    "'nosuch'"));
 	assert_int_equal(scenario_firmware_set(sc, "cruise_pwm", &err), -1);
 	assert_non_null(strstr(err.message, "expected NAME=VALUE"));
 	assert_int_equal(scenario_firmware_set(sc, "cruise_pwm=[1", &err), -1);
@@ -260,8 +266,8 @@ static void test_table_covers_the_struct(void **state)
 			    (!next || fw_param_table[i].offset < next->offset))
 				next = &fw_param_table[i];
 		assert_non_null(next);
-		if (next->offset - covered_to >= (bytes_of(next) < 4 ?
-						  bytes_of(next) : 4))
+		if (next->offset - covered_to >=
+		    (bytes_of(next) < 4 ? bytes_of(next) : 4))
 			fail_msg("a field before %s is not in the table",
 				 next->name);
 		covered_to = next->offset + bytes_of(next);
