@@ -51,6 +51,22 @@ static void print_summary(const struct scenario *sc,
 	       s->real_time_factor);
 }
 
+/* --print-params: what result.json would record, on stdout. */
+static int print_params(const struct scenario *sc)
+{
+	struct report_param params[FW_PARAM_MAX];
+	double values[FW_PARAM_MAX * FW_PARAM_WEIGHT_COUNT];
+	size_t n = sim_firmware_params(&sc->firmware.params, params, values);
+	char err[256];
+
+	if (report_print_params(stdout, sc->firmware.preset, params, n, err,
+				sizeof(err)) != 0) {
+		fprintf(stderr, "sil_run: %s\n", err);
+		return EXIT_RUN_FAILED;
+	}
+	return 0;
+}
+
 int main(int argc, char **argv)
 {
 	struct scenario_error serr;
@@ -61,6 +77,7 @@ int main(int argc, char **argv)
 	struct cli cli;
 	char err[1024], buf[1024];
 	int rc = EXIT_USAGE;
+	size_t i;
 
 	if (cli_parse(argc, argv, &cli, err, sizeof(err)) != 0) {
 		fprintf(stderr, "sil_run: %s\n", err);
@@ -74,6 +91,15 @@ int main(int argc, char **argv)
 	sc = scenario_load(cli.scenario_path, &serr);
 	if (sc == NULL)
 		goto bad_scenario;
+	if (cli.preset && scenario_firmware_preset(sc, cli.preset, &serr) != 0)
+		goto bad_scenario;
+	for (i = 0; i < cli.set_count; i++)
+		if (scenario_firmware_set(sc, cli.sets[i], &serr) != 0)
+			goto bad_scenario;
+	if (cli.print_params) {
+		rc = print_params(sc);
+		goto out;
+	}
 	if (cli.has_seed)
 		sc->sim.seed = cli.seed;
 	if (cli.robots > 0 &&
