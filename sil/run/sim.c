@@ -12,8 +12,10 @@
 #include "bus/sensor_bus.h"
 #include "camera/camera.h"
 #include "fw.h"
+#include "report/animation.h"
 #include "report/report.h"
 #include "run/progress.h"
+#include "run/replay_watch.h"
 #include "run/sim_faults.h"
 #include "sim.h"
 #include "world/world.h"
@@ -35,6 +37,8 @@ struct sim {
 	size_t guide_count, guide_capacity;
 	double last_guide_s;
 	struct report_traj *traj;
+	struct replay_watch *watch;   /* states for replay.html, with out_dir */
+	struct report_animation *gif; /* run.gif, with snapshots */
 	uint32_t image_sequence;
 	double phase_wall_s[SIM_PHASE_COUNT];
 };
@@ -78,6 +82,8 @@ void sim_destroy(struct sim *s)
 	if (s == NULL)
 		return;
 	report_traj_destroy(s->traj);
+	replay_watch_destroy(s->watch);
+	report_animation_discard(s->gif);
 	sensor_bus_destroy(s->bus);
 	sim_faults_destroy(s->faults);
 	camera_rig_destroy(s->rig);
@@ -113,11 +119,21 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	s->traj = report_traj_create(s->robots);
 	if (!s->fw || !s->noise || !s->lines || !s->was_guide || !s->traj)
 		goto out_of_memory;
+	if (s->opt.out_dir != NULL) {
+		s->watch = replay_watch_create(s->robots, SIM_FIRMWARE_TICK_S);
+		if (s->watch == NULL)
+			goto out_of_memory;
+	}
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
 	if (s->opt.out_dir != NULL &&
 	    report_make_dir(s->opt.out_dir, err, len) != 0)
 		goto fail;
+	if (s->opt.out_dir != NULL && s->opt.snapshot_every_s > 0.0) {
+		s->gif = report_animation_open(s->opt.out_dir, err, len);
+		if (s->gif == NULL)
+			goto fail;
+	}
 	s->world = world_create(sc, err, len);
 	if (s->world == NULL)
 		goto fail;
@@ -139,7 +155,7 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	sensor_bus_set_time(s->bus, 0.0);
 	for (i = 0; i < s->robots; i++) {
 		world_rng_seed(&s->noise[i], robot_seed(sc->sim.seed, i, 1));
-		if (fw_init(&s->fw[i], NULL,
+		if (fw_init(&s->fw[i], &sc->firmware.params,
 			    (uint32_t)robot_seed(sc->sim.seed, i, 2),
 			    sensor_bus_hal(s->bus, i)) != FW_OK) {
 			snprintf(err, len, "robot %zu: firmware init failed",
@@ -269,6 +285,45 @@ static int sample_trajectories(struct sim *s, double t)
 	return report_traj_add_object(s->traj, t, o.x, o.y);
 }
 
+size_t sim_firmware_params(const struct fw_params *fp, struct report_param *out,
+			   double *values)
+{
+	size_t i, j, used = 0;
+
+	for (i = 0; i < fw_param_count; i++) {
+		const struct fw_param_desc *d = &fw_param_table[i];
+		size_t n = fw_param_elements(d);
+
+		out[i].name = d->name;
+		out[i].rows = n == 1 ? 1 : FW_BRAITENBERG_ROWS;
+		out[i].cols = n == 1 ? 1 : 2;
+		out[i].values = values + used;
+		out[i].single = d->type == FW_PARAM_FLOAT ||
+				d->type == FW_PARAM_WEIGHTS;
+		for (j = 0; j < n; j++)
+			values[used++] = fw_param_get(fp, d, j);
+	}
+	return fw_param_count;
+}
+
+/* DIR/replay.html: the run to watch in a browser. */
+static int write_replay(struct sim *s, const struct sim_summary *sum, char *err,
+			size_t len)
+{
+	struct report_replay_info info;
+
+	info.scenario = s->sc->name;
+	info.seed = s->sc->sim.seed;
+	info.outcome = sum->outcome == SIM_REACHED_HOME ? "success" :
+		       sum->outcome == SIM_INTERRUPTED  ? "interrupted" :
+							  "time limit";
+	info.sim_time_s = sum->sim_time_s;
+	info.time_to_home_s = sum->time_to_home_s;
+	return report_replay_write(s->opt.out_dir, world_scene(s->world),
+				   s->traj, replay_watch_history(s->watch),
+				   &info, err, len);
+}
+
 /* Everything --out asks for, written whole. */
 static int write_outputs(struct sim *s, const struct sim_summary *sum,
 			 char *err, size_t len)
@@ -276,6 +331,8 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	const struct scenario_fault *sched;
 	struct report_robot_final *fin;
 	struct report_fault *faults;
+	struct report_param params[FW_PARAM_MAX];
+	double values[FW_PARAM_MAX * FW_PARAM_WEIGHT_COUNT];
 	struct report_result r;
 	size_t i, fault_count;
 	int rc = -1;
@@ -319,6 +376,12 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.wall_time_s = sum->wall_time_s;
 	r.real_time_factor = sum->real_time_factor;
 	r.robots_final = fin;
+	r.time_limit_s = s->opt.until_s > 0.0 ? s->opt.until_s :
+						s->sc->sim.time_limit_s;
+	r.firmware_preset = s->sc->firmware.preset;
+	r.param_count = sim_firmware_params(&s->sc->firmware.params, params,
+					    values);
+	r.params = params;
 	r.fault_count = fault_count;
 	r.faults = faults;
 
@@ -326,6 +389,13 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		goto out;
 	if (report_traj_write(s->traj, s->opt.out_dir, err, len) != 0)
 		goto out;
+	if (write_replay(s, sum, err, len) != 0)
+		goto out;
+	rc = report_animation_commit(s->gif, err, len);
+	s->gif = NULL; /* committed or freed either way */
+	if (rc != 0)
+		goto out;
+	rc = -1;
 	if (s->opt.snapshot_every_s > 0.0 &&
 	    report_overview_write(s->opt.out_dir, world_scene(s->world),
 				  s->traj, s->guide_at, s->guide_count, err,
@@ -403,8 +473,14 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 					fw_step(&s->fw[i],
 						sensor_bus_hal(s->bus, i));
 			charge(s, SIM_PHASE_FIRMWARE, &mark);
-			if (track_guides(s, t) != 0) {
-				snprintf(err, len, "out of memory for guides");
+			if (track_guides(s, t) != 0 ||
+			    (s->watch != NULL &&
+			     replay_watch_tick(s->watch,
+					       (uint32_t)(k / fw_every), s->fw,
+					       s->world) != 0)) {
+				snprintf(err, len,
+					 "out of memory for guides "
+					 "or states");
 				out->outcome = SIM_FAILED;
 				break;
 			}
@@ -417,8 +493,11 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		}
 		if (snap_every > 0 && s->opt.out_dir != NULL &&
 		    k % snap_every == 0 &&
-		    report_snapshot_write(s->opt.out_dir, world_scene(s->world),
-					  err, len) != 0) {
+		    (report_snapshot_write(s->opt.out_dir,
+					   world_scene(s->world), err, len) !=
+			     0 ||
+		     report_animation_add(s->gif, world_scene(s->world), err,
+					  len) != 0)) {
 			out->outcome = SIM_FAILED;
 			break;
 		}
