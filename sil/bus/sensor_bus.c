@@ -23,6 +23,16 @@
 #include "sensor_msg.h"
 #include "sim_hal.h"
 
+/*
+ * LCM's provider-facing calls (lcm_internal.h of LCM 1.3.1, exported by
+ * liblcm but not in its installed headers): every provider that receives a
+ * message hands it to the subscribers with these two. The in-process
+ * delivery below is such a provider without the memq:// queue's pipe.
+ */
+int lcm_try_enqueue_message(lcm_t *lcm, const char *channel);
+int lcm_dispatch_handlers(lcm_t *lcm, lcm_recv_buf_t *buf,
+			  const char *channel);
+
 /* "KHEPERA" + 20 digits + "/SENSORS" + NUL fits. */
 #define CHANNEL_MAX 40
 #define ERROR_MAX 256
@@ -33,6 +43,14 @@ struct bus_port {
 	struct hal hal;
 	lcm_subscription_t *subscription;
 	char channel[CHANNEL_MAX];
+};
+
+/* A message published in-process and not yet delivered: where its bytes
+ * lie in the bus's outbox. */
+struct bus_letter {
+	size_t robot;
+	size_t offset, size;
+	int64_t utime;
 };
 
 struct sensor_bus {
@@ -46,9 +64,12 @@ struct sensor_bus {
 	uint8_t *wire;        /* encoding buffer, reused for every message */
 	size_t wire_cap;
 
-	bool memq;            /* in-process: every publish is queued at once */
+	bool memq;            /* in-process: the bus delivers, no provider */
 	bool priming;         /* messages now only resolve channels: drop */
-	size_t queued;        /* memq:// messages published, not delivered */
+	uint8_t *outbox;      /* memq://: the encoded messages, in order */
+	size_t outbox_len, outbox_cap;
+	struct bus_letter *letters; /* memq://: one per message in outbox */
+	size_t letter_count, letter_cap;
 	int delivered;        /* by the sensor_bus_deliver() under way */
 	bool deliver_failed;
 	char error[ERROR_MAX];
@@ -174,6 +195,24 @@ static int open_ports(struct sensor_bus *bus, char *err, size_t len)
 	return 0;
 }
 
+/* Hand one in-process message to its channel's subscribers through LCM's
+ * dispatch, as a provider does on receipt. 0, or -1 when the channel has
+ * no subscriber with room (never for the bus's own channels). */
+static int dispatch(struct sensor_bus *bus, const char *channel,
+		    const void *data, size_t size, int64_t utime)
+{
+	lcm_recv_buf_t rbuf;
+
+	if (!lcm_try_enqueue_message(bus->lcm, channel))
+		return -1;
+	rbuf.data = (void *)data; /* LCM's type has no const; handlers read */
+	rbuf.data_size = (uint32_t)size;
+	rbuf.recv_utime = utime;
+	rbuf.lcm = bus->lcm;
+	lcm_dispatch_handlers(bus->lcm, &rbuf, channel);
+	return 0;
+}
+
 /*
  * LCM finds a channel's subscribers the first time a message is published
  * on it, by matching the channel against every subscription: robots^2
@@ -184,20 +223,17 @@ static int open_ports(struct sensor_bus *bus, char *err, size_t len)
 static int prime_channels(struct sensor_bus *bus, char *err, size_t len)
 {
 	static const uint8_t nothing;
-	size_t sent, handled;
+	size_t sent;
 
 	if (!bus->memq)
 		return 0;
 	bus->priming = true;
 	for (sent = 0; sent < bus->robot_count; sent++)
-		if (lcm_publish(bus->lcm, bus->ports[sent].channel, &nothing,
-				0) < 0)
-			break;
-	for (handled = 0; handled < sent; handled++)
-		if (lcm_handle(bus->lcm) != 0)
+		if (dispatch(bus, bus->ports[sent].channel, &nothing, 0,
+			     0) != 0)
 			break;
 	bus->priming = false;
-	if (sent < bus->robot_count || handled < sent) {
+	if (sent < bus->robot_count) {
 		snprintf(err, len, "sensor bus: LCM failed to set up channels");
 		return -1;
 	}
@@ -298,6 +334,8 @@ void sensor_bus_destroy(struct sensor_bus *bus)
 	if (bus->log != NULL)
 		lcm_eventlog_destroy(bus->log);
 	free(bus->wire);
+	free(bus->outbox);
+	free(bus->letters);
 	free(bus->ports);
 	free(bus);
 }
@@ -320,22 +358,49 @@ static int utime_of(double time_s, int64_t *utime)
 	return 0;
 }
 
-static int grow_wire(struct sensor_bus *bus, size_t size)
+/* Room for one more message of size bytes: in the outbox (and a letter)
+ * for memq://, else in the one reused encoding buffer. */
+static int reserve(struct sensor_bus *bus, size_t size)
 {
-	uint8_t *wire;
+	if (!bus->memq) {
+		uint8_t *wire;
 
-	if (size <= bus->wire_cap)
+		if (size <= bus->wire_cap)
+			return 0;
+		wire = realloc(bus->wire, size);
+		if (wire == NULL)
+			return -1;
+		bus->wire = wire;
+		bus->wire_cap = size;
 		return 0;
-	wire = realloc(bus->wire, size);
-	if (wire == NULL)
-		return -1;
-	bus->wire = wire;
-	bus->wire_cap = size;
+	}
+	if (bus->letter_count == bus->letter_cap) {
+		size_t cap = bus->letter_cap ? 2 * bus->letter_cap :
+					       bus->robot_count;
+		struct bus_letter *l = realloc(bus->letters, cap * sizeof(*l));
+
+		if (l == NULL)
+			return -1;
+		bus->letters = l;
+		bus->letter_cap = cap;
+	}
+	if (size > bus->outbox_cap - bus->outbox_len) {
+		size_t cap = bus->outbox_cap ? bus->outbox_cap : 4096;
+		uint8_t *box;
+
+		while (cap - bus->outbox_len < size)
+			cap *= 2;
+		box = realloc(bus->outbox, cap);
+		if (box == NULL)
+			return -1;
+		bus->outbox = box;
+		bus->outbox_cap = cap;
+	}
 	return 0;
 }
 
 static int log_message(struct sensor_bus *bus, const struct bus_port *port,
-		       int64_t utime, int size)
+		       int64_t utime, uint8_t *wire, int size)
 {
 	lcm_eventlog_event_t event;
 
@@ -345,7 +410,7 @@ static int log_message(struct sensor_bus *bus, const struct bus_port *port,
 	event.datalen = size;
 	/* The event log API has no const; writing only reads these. */
 	event.channel = (char *)port->channel;
-	event.data = bus->wire;
+	event.data = wire;
 	return lcm_eventlog_write_event(bus->log, &event);
 }
 
@@ -354,6 +419,7 @@ int sensor_bus_publish(struct sensor_bus *bus, size_t robot,
 {
 	struct bus_port *port;
 	khepera_sensors_t msg;
+	uint8_t *wire;
 	int64_t utime;
 	int size;
 
@@ -380,23 +446,32 @@ int sensor_bus_publish(struct sensor_bus *bus, size_t robot,
 		return -1;
 
 	size = khepera_sensors_t_encoded_size(&msg);
-	if (size <= 0 || grow_wire(bus, (size_t)size) != 0) {
+	if (size <= 0 || reserve(bus, (size_t)size) != 0) {
 		set_error(bus, "publish: no room to encode %d bytes", size);
 		return -1;
 	}
-	if (khepera_sensors_t_encode(bus->wire, 0, size, &msg) != size) {
+	wire = bus->memq ? bus->outbox + bus->outbox_len : bus->wire;
+	if (khepera_sensors_t_encode(wire, 0, size, &msg) != size) {
 		set_error(bus, "publish: robot %zu's frame did not encode",
 			  robot);
 		return -1;
 	}
-	if (lcm_publish(bus->lcm, port->channel, bus->wire,
-			(unsigned int)size) < 0) {
+	if (bus->memq) {
+		struct bus_letter *l = &bus->letters[bus->letter_count++];
+
+		l->robot = robot;
+		l->offset = bus->outbox_len;
+		l->size = (size_t)size;
+		l->utime = utime;
+		bus->outbox_len += (size_t)size;
+	} else if (lcm_publish(bus->lcm, port->channel, wire,
+			       (unsigned int)size) < 0) {
 		set_error(bus, "publish: LCM refused a message on %s",
 			  port->channel);
 		return -1;
 	}
-	bus->queued++;
-	if (bus->log != NULL && log_message(bus, port, utime, size) != 0) {
+	if (bus->log != NULL &&
+	    log_message(bus, port, utime, wire, size) != 0) {
 		set_error(bus, "publish: cannot write the LCM log: %s",
 			  strerror(errno));
 		return -1;
@@ -404,15 +479,24 @@ int sensor_bus_publish(struct sensor_bus *bus, size_t robot,
 	return 0;
 }
 
-/* memq:// queues each message as it is published and every channel has a
- * subscriber, so exactly bus->queued messages wait: handle that many
- * without polling, which saves a select() per message (docs/lcm.md). */
-static int handle_queued(struct sensor_bus *bus)
+/* memq://: every message published since the last delivery, in the order
+ * published, straight to LCM's dispatch: no queue copy, no pipe write and
+ * read per message (docs/lcm.md). */
+static int deliver_letters(struct sensor_bus *bus)
 {
-	for (; bus->queued > 0; bus->queued--)
-		if (lcm_handle(bus->lcm) != 0)
-			return -1;
-	return 0;
+	size_t i;
+	int rc = 0;
+
+	for (i = 0; i < bus->letter_count; i++) {
+		const struct bus_letter *l = &bus->letters[i];
+
+		if (dispatch(bus, bus->ports[l->robot].channel,
+			     bus->outbox + l->offset, l->size, l->utime) != 0)
+			rc = -1;
+	}
+	bus->letter_count = 0;
+	bus->outbox_len = 0;
+	return rc;
 }
 
 int sensor_bus_deliver(struct sensor_bus *bus)
@@ -424,10 +508,8 @@ int sensor_bus_deliver(struct sensor_bus *bus)
 	bus->error[0] = '\0';
 	bus->delivered = 0;
 	bus->deliver_failed = false;
-	if (bus->memq && handle_queued(bus) != 0) {
-		/* Count no more: a wrong count could block in lcm_handle(). */
-		bus->queued = 0;
-		set_error(bus, "deliver: LCM failed while handling messages");
+	if (bus->memq && deliver_letters(bus) != 0) {
+		set_error(bus, "deliver: LCM found no subscriber for a message");
 		return -1;
 	}
 	/* Then handle whatever else is there, never waiting: all of it for
@@ -442,7 +524,6 @@ int sensor_bus_deliver(struct sensor_bus *bus)
 		set_error(bus, "deliver: LCM failed while handling messages");
 		return -1;
 	}
-	bus->queued = 0;
 	if (bus->deliver_failed)
 		return -1;
 	return bus->delivered;
