@@ -1,8 +1,9 @@
 # sil_run: the simulator's command, and sil_bench, its benchmark.
+find_package(Threads REQUIRED)
 add_library(sil_sim STATIC sim.c progress.c)
 target_include_directories(sil_sim PUBLIC ${PROJECT_SOURCE_DIR}/sil)
 target_link_libraries(sil_sim PUBLIC firmware sil_world sil_camera sil_bus
-                      sil_report sil_scenario m)
+                      sil_report sil_scenario Threads::Threads m)
 khepera_c11(sil_sim)
 
 add_library(sil_cli STATIC cli.c)

@@ -29,6 +29,9 @@ void cli_usage(FILE *to)
 	      "  --lcm-log FILE       also write every sensor message to an LCM\n"
 	      "                       event log (lcm-logplayer, lcm-spy)\n"
 	      "  --lcm-url URL        LCM provider (default memq://, in-process)\n"
+	      "  --threads N          sense and run the firmware on N threads\n"
+	      "                       (default 1); the result is the same for\n"
+	      "                       every N\n"
 	      "  --quiet              no progress line\n"
 	      "  --help               this text\n"
 	      "\n"
@@ -103,7 +106,7 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		if (strcmp(a, "--seed") && strcmp(a, "--robots") &&
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
-		    strcmp(a, "--lcm-url")) {
+		    strcmp(a, "--lcm-url") && strcmp(a, "--threads")) {
 			snprintf(err, len, "unknown option '%s' (see --help)", a);
 			return -1;
 		}
@@ -125,6 +128,14 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 				return -1;
 			}
 			cli->robots = n;
+		} else if (strcmp(a, "--threads") == 0) {
+			if (parse_count(a, v, CLI_MAX_THREADS, &n, err, len))
+				return -1;
+			if (n == 0) {
+				snprintf(err, len, "--threads: needs at least 1");
+				return -1;
+			}
+			cli->threads = (unsigned)n;
 		} else if (strcmp(a, "--until") == 0) {
 			if (parse_seconds(a, v, &cli->until_s, err, len))
 				return -1;

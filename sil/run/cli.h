@@ -18,9 +18,13 @@ struct cli {
 	double snapshot_every_s;
 	const char *lcm_log;
 	const char *lcm_url;
+	unsigned threads;       /* 0: one */
 	int quiet;
 	int help;
 };
+
+/* --threads allows 1..this. */
+#define CLI_MAX_THREADS 256ul
 
 /*
  * Parse argv into *cli (argv's strings are borrowed). Returns 0, or -1 with

@@ -42,6 +42,8 @@ static void print_phases(const struct sim_summary *s)
 	       100.0 * (s->wall_time_s - total) / s->wall_time_s : 0.0);
 }
 
+static unsigned bench_threads = 1;
+
 static int run(struct scenario *sc, double span, struct sim_summary *sum)
 {
 	struct sim_options opt = sim_options_default();
@@ -49,6 +51,7 @@ static int run(struct scenario *sc, double span, struct sim_summary *sum)
 	char err[512];
 
 	opt.until_s = span;
+	opt.threads = bench_threads;
 	sim = sim_create(sc, &opt, err, sizeof(err));
 	if (sim == NULL) {
 		fprintf(stderr, "sil_bench: %s\n", err);
@@ -136,6 +139,8 @@ int main(int argc, char **argv)
 			span = atof(argv[++a]);
 		} else if (a + 1 < argc && strcmp(argv[a], "--scale-span") == 0) {
 			scale_span = atof(argv[++a]);
+		} else if (a + 1 < argc && strcmp(argv[a], "--threads") == 0) {
+			bench_threads = (unsigned)atoi(argv[++a]);
 		} else if (a + 1 < argc && strcmp(argv[a], "--max-robots") == 0) {
 			max_robots = (size_t)atol(argv[++a]);
 		} else {

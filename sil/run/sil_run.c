@@ -88,6 +88,7 @@ int main(int argc, char **argv)
 	opt.lcm_log = cli.lcm_log;
 	opt.out_dir = cli.out_dir;
 	opt.snapshot_every_s = cli.snapshot_every_s;
+	opt.threads = cli.threads;
 	opt.progress = !cli.quiet && isatty(STDERR_FILENO);
 
 	sim = sim_create(sc, &opt, err, sizeof(err));

@@ -4,6 +4,9 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
+#include <pthread.h>
+#include <sched.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +20,29 @@
 #include "sim.h"
 #include "world/world.h"
 
+/* What a robot's firmware commanded in its step, applied after every
+ * robot's step in robot order (so the steps can run on any thread). */
+struct sim_command {
+	bool wheels, shell;
+	int16_t left, right;
+	enum hal_shell colour;
+};
+
+struct sim;
+typedef void sim_job(struct sim *s, unsigned part, size_t from, size_t to);
+
+/* The worker threads: each runs part t of a job, the caller part 0. */
+struct sim_pool {
+	pthread_t *thread;
+	unsigned started;       /* workers running (threads - 1 when up) */
+	pthread_mutex_t lock;
+	pthread_cond_t go, done;
+	unsigned long generation; /* bumped for every job */
+	unsigned busy;          /* workers still in the current job */
+	bool quit;
+	sim_job *job;
+};
+
 struct sim {
 	const struct scenario *sc;
 	struct sim_options opt;
@@ -27,6 +53,12 @@ struct sim {
 	size_t robots;
 	struct fw *fw;             /* one firmware instance per robot */
 	struct world_rng *noise;   /* one sensor noise source per robot */
+	struct world_sensing *sensing;
+	uint16_t (*ir)[HAL_IR_COUNT];      /* this tick's readings, per robot */
+	int16_t (*sonar)[HAL_SONAR_COUNT];
+	struct sim_command *cmd;
+	unsigned threads;
+	struct sim_pool pool;
 	uint8_t *lines;            /* every robot's camera line, RGB */
 	uint8_t *was_guide;
 	struct report_point *guide_at; /* where each guide took its place */
@@ -52,12 +84,160 @@ struct sim_options sim_options_default(void)
 
 static void set_wheels(void *ctx, size_t robot, int16_t left, int16_t right)
 {
-	world_set_wheels(ctx, robot, left, right);
+	struct sim *s = ctx;
+
+	s->cmd[robot].wheels = true;
+	s->cmd[robot].left = left;
+	s->cmd[robot].right = right;
 }
 
 static void set_shell(void *ctx, size_t robot, enum hal_shell colour)
 {
-	world_set_shell(ctx, robot, colour);
+	struct sim *s = ctx;
+
+	s->cmd[robot].shell = true;
+	s->cmd[robot].colour = colour;
+}
+
+/* Firmware commands touch nothing another robot's step reads, so applying
+ * them after all steps is the same as applying them during each. */
+static void apply_commands(struct sim *s)
+{
+	size_t i;
+
+	for (i = 0; i < s->robots; i++) {
+		struct sim_command *c = &s->cmd[i];
+
+		if (c->wheels)
+			world_set_wheels(s->world, i, c->left, c->right);
+		if (c->shell)
+			world_set_shell(s->world, i, c->colour);
+		c->wheels = c->shell = false;
+	}
+}
+
+/* Robots from..to-1 of part t: a fixed partition, whatever ran it. */
+static void part_range(const struct sim *s, unsigned t, size_t *from,
+		       size_t *to)
+{
+	*from = s->robots * t / s->threads;
+	*to = s->robots * (t + 1) / s->threads;
+}
+
+static void *pool_worker(void *arg)
+{
+	struct sim *s = arg;
+	struct sim_pool *p = &s->pool;
+	unsigned long seen = 0;
+	unsigned part;
+	size_t from, to;
+
+	/* Each worker keeps its own part number. */
+	pthread_mutex_lock(&p->lock);
+	part = ++p->started;
+	pthread_mutex_unlock(&p->lock);
+	world_thread_begin();
+	for (;;) {
+		pthread_mutex_lock(&p->lock);
+		while (!p->quit && p->generation == seen)
+			pthread_cond_wait(&p->go, &p->lock);
+		if (p->quit) {
+			pthread_mutex_unlock(&p->lock);
+			break;
+		}
+		seen = p->generation;
+		pthread_mutex_unlock(&p->lock);
+
+		part_range(s, part, &from, &to);
+		p->job(s, part, from, to);
+
+		pthread_mutex_lock(&p->lock);
+		if (--p->busy == 0)
+			pthread_cond_signal(&p->done);
+		pthread_mutex_unlock(&p->lock);
+	}
+	world_thread_end();
+	return NULL;
+}
+
+/* Run job over every robot: part 0 here, the others on the workers. */
+static void run_parts(struct sim *s, sim_job *job)
+{
+	struct sim_pool *p = &s->pool;
+	size_t from, to;
+
+	if (s->threads > 1) {
+		pthread_mutex_lock(&p->lock);
+		p->job = job;
+		p->busy = s->threads - 1;
+		p->generation++;
+		pthread_cond_broadcast(&p->go);
+		pthread_mutex_unlock(&p->lock);
+	}
+	part_range(s, 0, &from, &to);
+	job(s, 0, from, to);
+	if (s->threads > 1) {
+		pthread_mutex_lock(&p->lock);
+		while (p->busy > 0)
+			pthread_cond_wait(&p->done, &p->lock);
+		pthread_mutex_unlock(&p->lock);
+	}
+}
+
+static void pool_stop(struct sim *s)
+{
+	struct sim_pool *p = &s->pool;
+	unsigned t, n;
+
+	if (p->thread == NULL)
+		return;
+	pthread_mutex_lock(&p->lock);
+	p->quit = true;
+	n = p->started;
+	pthread_cond_broadcast(&p->go);
+	pthread_mutex_unlock(&p->lock);
+	for (t = 0; t < n; t++)
+		pthread_join(p->thread[t], NULL);
+	pthread_cond_destroy(&p->go);
+	pthread_cond_destroy(&p->done);
+	pthread_mutex_destroy(&p->lock);
+	free(p->thread);
+	p->thread = NULL;
+}
+
+static int pool_start(struct sim *s)
+{
+	struct sim_pool *p = &s->pool;
+	unsigned t, want = s->threads - 1, up;
+
+	if (want == 0)
+		return 0;
+	p->thread = calloc(want, sizeof(*p->thread));
+	if (p->thread == NULL)
+		return -1;
+	pthread_mutex_init(&p->lock, NULL);
+	pthread_cond_init(&p->go, NULL);
+	pthread_cond_init(&p->done, NULL);
+	for (t = 0; t < want; t++)
+		if (pthread_create(&p->thread[t], NULL, pool_worker, s) != 0)
+			break;
+	/* Wait until each created worker has its part number. */
+	pthread_mutex_lock(&p->lock);
+	up = t;
+	pthread_mutex_unlock(&p->lock);
+	for (;;) {
+		pthread_mutex_lock(&p->lock);
+		t = p->started;
+		pthread_mutex_unlock(&p->lock);
+		if (t == up)
+			break;
+		sched_yield();
+	}
+	if (up < want) {
+		pool_stop(s);
+		return -1;
+	}
+	return 0;
 }
 
 /* A robot's seed: spread the run's seed over robots, never equal. */
@@ -75,6 +255,11 @@ void sim_destroy(struct sim *s)
 {
 	if (s == NULL)
 		return;
+	pool_stop(s);
+	world_sensing_destroy(s->sensing);
+	free(s->ir);
+	free(s->sonar);
+	free(s->cmd);
 	report_traj_destroy(s->traj);
 	sensor_bus_destroy(s->bus);
 	camera_rig_destroy(s->rig);
@@ -102,14 +287,20 @@ struct sim *sim_create(const struct scenario *sc,
 	s->opt = opt != NULL ? *opt : sim_options_default();
 	s->robots = sc->robots.count;
 	s->last_guide_s = -1.0;
+	s->threads = s->opt.threads > 1 ? s->opt.threads : 1;
+	if (s->threads > s->robots)
+		s->threads = s->robots > 0 ? (unsigned)s->robots : 1;
 
 	s->fw = calloc(s->robots, sizeof(*s->fw));
 	s->noise = calloc(s->robots, sizeof(*s->noise));
 	s->lines = calloc(s->robots, (size_t)cam->width_px * 3);
 	s->was_guide = calloc(s->robots, 1);
 	s->traj = report_traj_create(s->robots);
+	s->ir = calloc(s->robots, sizeof(*s->ir));
+	s->sonar = calloc(s->robots, sizeof(*s->sonar));
+	s->cmd = calloc(s->robots, sizeof(*s->cmd));
 	if (!s->fw || !s->noise || !s->lines || !s->was_guide ||
-	    !s->traj)
+	    !s->traj || !s->ir || !s->sonar || !s->cmd)
 		goto out_of_memory;
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
@@ -125,7 +316,10 @@ struct sim *sim_create(const struct scenario *sc,
 		goto fail;
 	s->act.set_wheels = set_wheels;
 	s->act.set_shell = set_shell;
-	s->act.ctx = s->world;
+	s->act.ctx = s;
+	s->sensing = world_sensing_create(s->world, s->threads);
+	if (s->sensing == NULL)
+		goto out_of_memory;
 	s->bus = sensor_bus_create(s->opt.lcm_url, s->robots, s->opt.lcm_log,
 				   &s->act, SIM_FIRMWARE_TICK_S, err, len);
 	if (s->bus == NULL)
@@ -140,6 +334,11 @@ struct sim *sim_create(const struct scenario *sc,
 			snprintf(err, len, "robot %zu: firmware init failed", i);
 			goto fail;
 		}
+	}
+	apply_commands(s);
+	if (pool_start(s) != 0) {
+		snprintf(err, len, "cannot start %u threads", s->threads);
+		goto fail;
 	}
 	return s;
 
@@ -167,12 +366,31 @@ static void charge(struct sim *s, enum sim_phase phase, double *mark)
 	*mark = now;
 }
 
+static void sense_part(struct sim *s, unsigned part, size_t from, size_t to)
+{
+	size_t i;
+
+	for (i = from; i < to; i++)
+		world_sensing_read(s->sensing, part, i, &s->noise[i], s->ir[i],
+				   s->sonar[i]);
+}
+
+static void firmware_part(struct sim *s, unsigned part, size_t from,
+			  size_t to)
+{
+	size_t i;
+
+	(void)part;
+	for (i = from; i < to; i++)
+		fw_step(&s->fw[i], sensor_bus_hal(s->bus, i));
+}
+
 /* Sample every robot's sensors and hand them over the bus. */
 static int publish_sensors(struct sim *s, int with_image)
 {
 	const struct scenario_camera *cam = &s->sc->sensors.camera;
 	struct sensor_sample smp;
-	double mark = wall_clock_s(), sensors = 0.0;
+	double mark = wall_clock_s();
 	size_t i;
 	int rc;
 
@@ -183,25 +401,23 @@ static int publish_sensors(struct sim *s, int with_image)
 		s->image_sequence++;
 		charge(s, SIM_PHASE_CAMERA, &mark);
 	}
+	world_sensing_update(s->sensing);
+	run_parts(s, sense_part);
+	charge(s, SIM_PHASE_SENSORS, &mark);
 	memset(&smp, 0, sizeof(smp));
 	smp.has_image = with_image;
 	smp.image_sequence = s->image_sequence;
 	smp.width_px = cam->width_px;
 	smp.fov_rad = (float)cam->fov_rad;
 	for (i = 0; i < s->robots; i++) {
-		double t0 = wall_clock_s();
-
-		world_read_ir(s->world, i, &s->noise[i], smp.ir);
-		world_read_sonar(s->world, i, &s->noise[i], smp.sonar_cm);
-		sensors += wall_clock_s() - t0;
+		memcpy(smp.ir, s->ir[i], sizeof(smp.ir));
+		memcpy(smp.sonar_cm, s->sonar[i], sizeof(smp.sonar_cm));
 		smp.rgb = s->lines + i * (size_t)cam->width_px * 3;
 		if (sensor_bus_publish(s->bus, i, &smp) != 0)
 			return -1;
 	}
 	rc = sensor_bus_deliver(s->bus) < 0 ? -1 : 0;
 	charge(s, SIM_PHASE_BUS, &mark);
-	s->phase_wall_s[SIM_PHASE_BUS] -= sensors;
-	s->phase_wall_s[SIM_PHASE_SENSORS] += sensors;
 	return rc;
 }
 
@@ -344,7 +560,6 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	struct progress prog;
 	double start = wall_clock_s(), t = 0.0, mark;
 	long k;
-	size_t i;
 
 	memset(out, 0, sizeof(*out));
 	out->outcome = SIM_TIME_LIMIT;
@@ -366,8 +581,8 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 				break;
 			}
 			mark = wall_clock_s();
-			for (i = 0; i < s->robots; i++)
-				fw_step(&s->fw[i], sensor_bus_hal(s->bus, i));
+			run_parts(s, firmware_part);
+			apply_commands(s);
 			charge(s, SIM_PHASE_FIRMWARE, &mark);
 			if (track_guides(s, t) != 0) {
 				snprintf(err, len, "out of memory for guides");

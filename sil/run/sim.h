@@ -30,6 +30,9 @@ struct sim_options {
 	double snapshot_every_s; /* <= 0: no snapshots (needs out_dir) */
 	double trajectory_period_s; /* CSV sampling, default 0.5 */
 	int progress;            /* print a live progress line on stderr */
+	unsigned threads;        /* sensing and firmware on this many threads
+				    (0 or 1: the caller's only); the run's
+				    result does not depend on it */
 };
 
 struct sim_options sim_options_default(void);

@@ -8,6 +8,7 @@ add_library(sil_world STATIC
   ray.c
   ir.c
   sonar.c
+  sense.c
   scene.c
   rng.c)
 target_include_directories(sil_world PUBLIC ${PROJECT_SOURCE_DIR}/sil

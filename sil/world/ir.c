@@ -69,23 +69,17 @@ static uint16_t to_counts(double counts)
 	return (uint16_t)lround(counts);
 }
 
-void world_read_ir(struct world *w, size_t robot, struct world_rng *rng,
+void world_ir_cast(struct world *w, const struct world_rays *rays,
+		   size_t robot, struct world_rng *rng,
 		   uint16_t out[HAL_IR_COUNT])
 {
-	double noise;
+	double noise = w->sc->sensors.ir_noise;
 	unsigned i;
 
-	if (!w || robot >= w->robot_count) {
-		memset(out, 0, HAL_IR_COUNT * sizeof(out[0]));
-		return;
-	}
-	noise = w->sc->sensors.ir_noise;
-	world_gather_near(w, &w->robots[robot],
-			  KHEPERA_RADIUS_M + WORLD_IR_RANGE_M + 0.05);
 	for (i = 0; i < HAL_IR_COUNT; i++) {
 		double d[3], counts, relative, additive;
 
-		world_sensor_fan(w, &w->robots[robot], &w->ir_fans[i],
+		world_sensor_fan(rays, &w->robots[robot], &w->ir_fans[i],
 				 WORLD_IR_HEIGHT_M, WORLD_IR_RANGE_M, d);
 		/* the beam is brightest on its axis */
 		counts = 0.25 * world_ir_curve(d[0]) +
@@ -97,4 +91,20 @@ void world_read_ir(struct world *w, size_t robot, struct world_rng *rng,
 			 WORLD_IR_ADC_NOISE * additive;
 		out[i] = to_counts(counts);
 	}
+}
+
+void world_read_ir(struct world *w, size_t robot, struct world_rng *rng,
+		   uint16_t out[HAL_IR_COUNT])
+{
+	struct world_rays rays;
+
+	if (!w || robot >= w->robot_count) {
+		memset(out, 0, HAL_IR_COUNT * sizeof(out[0]));
+		return;
+	}
+	world_gather_near(w, &w->robots[robot], WORLD_IR_REACH_M);
+	rays.ray = w->ray;
+	rays.near = w->near;
+	rays.count = w->near_count;
+	world_ir_cast(w, &rays, robot, rng, out);
 }

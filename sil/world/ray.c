@@ -42,6 +42,7 @@ static void gather_near(void *data, dGeomID a, dGeomID b)
 	n = &w->near[w->near_count++];
 	n->geom = other;
 	dGeomGetAABB(other, n->aabb);
+	n->radius = -1.0;
 }
 
 void world_gather_near(struct world *w, const struct world_robot *r,
@@ -58,9 +59,31 @@ void world_gather_near(struct world *w, const struct world_robot *r,
 	dSpaceCollide2(w->probe, (dGeomID)w->space, &g, gather_near);
 }
 
+/* Slack on a footprint's radius: far above the rounding of ODE's
+ * ray-cylinder test, far below anything a sensor resolves. */
+#define WORLD_FOOTPRINT_SLACK_M 1e-7
+
+/* True when the ray surely misses n's upright cylinder: its segment stays
+ * farther than the radius from the axis. ODE would find no contact, so
+ * skipping dCollide() changes nothing but the time. */
+static int misses_footprint(const struct world_near *n, const double o[3],
+			    const double dir[2], double length)
+{
+	double qx = n->cx - o[0], qy = n->cy - o[1];
+	double t = qx * dir[0] + qy * dir[1], dx, dy;
+	double reach = n->radius + WORLD_FOOTPRINT_SLACK_M;
+
+	if (n->radius < 0.0)
+		return 0;
+	t = fmin(fmax(t, 0.0), length);
+	dx = qx - t * dir[0];
+	dy = qy - t * dir[1];
+	return dx * dx + dy * dy > reach * reach;
+}
+
 /* Nearest hit along one ray among the gathered geoms, HUGE_VAL if none. */
-static double cast(struct world *w, const double o[3], const double dir[2],
-		   double length)
+static double cast(const struct world_rays *rays, const double o[3],
+		   const double dir[2], double length)
 {
 	double ex = o[0] + length * dir[0], ey = o[1] + length * dir[1];
 	double x0 = fmin(o[0], ex), x1 = fmax(o[0], ex);
@@ -69,28 +92,30 @@ static double cast(struct world *w, const double o[3], const double dir[2],
 	int placed = 0;
 	size_t i;
 
-	for (i = 0; i < w->near_count; i++) {
-		const struct world_near *n = &w->near[i];
+	for (i = 0; i < rays->count; i++) {
+		const struct world_near *n = &rays->near[i];
 		dContactGeom hit;
 
 		if (n->aabb[0] > x1 || n->aabb[1] < x0 ||
 		    n->aabb[2] > y1 || n->aabb[3] < y0 ||
-		    n->aabb[4] > o[2] || n->aabb[5] < o[2])
+		    n->aabb[4] > o[2] || n->aabb[5] < o[2] ||
+		    misses_footprint(n, o, dir, length))
 			continue;
 		if (!placed) {
-			dGeomRaySetLength(w->ray, length);
-			dGeomRaySet(w->ray, o[0], o[1], o[2], dir[0], dir[1],
-				    0.0);
+			dGeomRaySetLength(rays->ray, length);
+			dGeomRaySet(rays->ray, o[0], o[1], o[2], dir[0],
+				    dir[1], 0.0);
 			placed = 1;
 		}
-		if (dCollide(w->ray, n->geom, 1, &hit, sizeof(hit)) == 1 &&
+		if (dCollide(rays->ray, n->geom, 1, &hit, sizeof(hit)) == 1 &&
 		    hit.depth < nearest)
 			nearest = hit.depth;
 	}
 	return nearest;
 }
 
-void world_sensor_fan(struct world *w, const struct world_robot *r,
+void world_sensor_fan(const struct world_rays *rays,
+		      const struct world_robot *r,
 		      const struct world_fan *fan, double z, double range,
 		      double d[3])
 {
@@ -107,7 +132,7 @@ void world_sensor_fan(struct world *w, const struct world_robot *r,
 	for (k = 0; k < 3; k++) {
 		double dir[2] = { c * fan->dir[k][0] - s * fan->dir[k][1],
 				  s * fan->dir[k][0] + c * fan->dir[k][1] };
-		double hit = cast(w, o, dir, range + WORLD_SENSOR_INSET_M);
+		double hit = cast(rays, o, dir, range + WORLD_SENSOR_INSET_M);
 
 		if (hit > range + WORLD_SENSOR_INSET_M)
 			d[k] = HUGE_VAL;

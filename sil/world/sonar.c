@@ -29,21 +29,17 @@ void world_sonar_init(struct world *w)
 			       WORLD_SONAR_SPREAD_RAD);
 }
 
-void world_read_sonar(struct world *w, size_t robot, struct world_rng *rng,
+void world_sonar_cast(struct world *w, const struct world_rays *rays,
+		      size_t robot, struct world_rng *rng,
 		      int16_t out_cm[HAL_SONAR_COUNT])
 {
 	unsigned i;
 
-	for (i = 0; i < HAL_SONAR_COUNT; i++)
-		out_cm[i] = HAL_SONAR_NO_ECHO;
-	if (!w || robot >= w->robot_count)
-		return;
-	world_gather_near(w, &w->robots[robot],
-			  KHEPERA_RADIUS_M + WORLD_SONAR_MAX_M + 0.05);
 	for (i = 0; i < HAL_SONAR_COUNT; i++) {
 		double d[3], nearest, cm, noise;
 
-		world_sensor_fan(w, &w->robots[robot], &w->sonar_fans[i],
+		out_cm[i] = HAL_SONAR_NO_ECHO;
+		world_sensor_fan(rays, &w->robots[robot], &w->sonar_fans[i],
 				 WORLD_SONAR_HEIGHT_M, WORLD_SONAR_MAX_M, d);
 		nearest = fmin(d[0], fmin(d[1], d[2]));
 		noise = world_rng_gaussian(rng); /* drawn even without echo */
@@ -55,4 +51,21 @@ void world_read_sonar(struct world *w, size_t robot, struct world_rng *rng,
 			  100.0 * WORLD_SONAR_MAX_M);
 		out_cm[i] = (int16_t)lround(cm);
 	}
+}
+
+void world_read_sonar(struct world *w, size_t robot, struct world_rng *rng,
+		      int16_t out_cm[HAL_SONAR_COUNT])
+{
+	struct world_rays rays;
+	unsigned i;
+
+	for (i = 0; i < HAL_SONAR_COUNT; i++)
+		out_cm[i] = HAL_SONAR_NO_ECHO;
+	if (!w || robot >= w->robot_count)
+		return;
+	world_gather_near(w, &w->robots[robot], WORLD_SONAR_REACH_M);
+	rays.ray = w->ray;
+	rays.near = w->near;
+	rays.count = w->near_count;
+	world_sonar_cast(w, &rays, robot, rng, out_cm);
 }

@@ -3,8 +3,9 @@
  * robots' bodies, with their IR and sonar sensors modelled on the real
  * Khepera III (docs/physics.md).
  *
- * Single-threaded; one world per run. The world owns every ODE object it
- * creates; world_destroy() frees them all.
+ * Single-threaded but for world_sensing_read() (below); one world per run.
+ * The world owns every ODE object it creates; world_destroy() frees them
+ * all.
  */
 #ifndef SIL_WORLD_H
 #define SIL_WORLD_H
@@ -76,6 +77,43 @@ void world_read_ir(struct world *w, size_t robot, struct world_rng *rng,
  * WORLD_SONAR_MIN_M reads as that. An out-of-range robot reads no echo. */
 void world_read_sonar(struct world *w, size_t robot, struct world_rng *rng,
 		      int16_t out_cm[HAL_SONAR_COUNT]);
+
+/* ---- Sensing in parallel (sense.c) ------------------------------------
+ *
+ * The same IR and sonar readings as world_read_ir() then world_read_sonar()
+ * (bit for bit, the same draws from rng), but readable from several threads
+ * at once: each thread has its own ray and neighbour list, and the world's
+ * geometry is copied once per tick by world_sensing_update().
+ */
+struct world_sensing;
+
+/* For reads from threads 0..thread_count-1 of world w, which must outlive
+ * it. NULL when memory or ODE runs out, w is NULL or thread_count is 0. */
+struct world_sensing *world_sensing_create(struct world *w,
+					   unsigned thread_count);
+void world_sensing_destroy(struct world_sensing *s);
+
+/* Set up (and free) what ODE keeps per thread, on each thread other than
+ * world_create()'s that calls world_sensing_read(). 0, or -1 if ODE
+ * cannot. */
+int world_thread_begin(void);
+void world_thread_end(void);
+
+/* Take the world's geometry as it is now. On one thread, after anything
+ * moved (world_step(), world_place_*()) and before the reads. */
+void world_sensing_update(struct world_sensing *s);
+
+/*
+ * Robot's IR counts and sonar ranges as of the last update, drawing from
+ * rng as world_read_ir() then world_read_sonar() would. Reads on different
+ * threads (each its own thread index, robot and rng) may run at once, with
+ * nothing else touching the world meanwhile. A bad robot or thread index
+ * reads as an out-of-range robot does there.
+ */
+void world_sensing_read(struct world_sensing *s, unsigned thread,
+			size_t robot, struct world_rng *rng,
+			uint16_t ir[HAL_IR_COUNT],
+			int16_t sonar_cm[HAL_SONAR_COUNT]);
 
 struct world_pose {
 	double x, y, yaw;

@@ -53,10 +53,20 @@ struct world_fan {
 	double dir[3][2];
 };
 
-/* A geom near the robot being sensed, with its bounding box. */
+/* A geom near the robot being sensed, with its bounding box and, for an
+ * upright cylinder, its footprint (radius < 0: none known). */
 struct world_near {
 	dGeomID geom;
 	dReal aabb[6];
+	double cx, cy, radius;
+};
+
+/* What one sensor ring casts against: a ray geom in no space, used by one
+ * thread at a time, and the geoms gathered near the robot. */
+struct world_rays {
+	dGeomID ray;
+	const struct world_near *near;
+	size_t count;
 };
 
 struct world {
@@ -119,10 +129,12 @@ void world_gather_near(struct world *w, const struct world_robot *r,
 
 /*
  * Distances from robot r's rim along each ray of fan, at height z, to the
- * nearest gathered geom: d[k] for ray k, HUGE_VAL beyond range. Uses the
- * last world_gather_near() for r.
+ * nearest of rays->near: d[k] for ray k, HUGE_VAL beyond range. The list
+ * must hold every solid geom but r's own whose box overlaps the ring's
+ * reach (any more only cost time: the nearest hit is a minimum).
  */
-void world_sensor_fan(struct world *w, const struct world_robot *r,
+void world_sensor_fan(const struct world_rays *rays,
+		      const struct world_robot *r,
 		      const struct world_fan *fan, double z, double range,
 		      double d[3]);
 
@@ -131,5 +143,19 @@ void world_sensor_fan(struct world *w, const struct world_robot *r,
 /* Fill w->ir_fans and w->sonar_fans. */
 void world_ir_init(struct world *w);
 void world_sonar_init(struct world *w);
+
+/* The reach of the IR and sonar rings from the robot's centre: a gather
+ * that far finds everything their rays can hit. */
+#define WORLD_IR_REACH_M (KHEPERA_RADIUS_M + WORLD_IR_RANGE_M + 0.05)
+#define WORLD_SONAR_REACH_M (KHEPERA_RADIUS_M + WORLD_SONAR_MAX_M + 0.05)
+
+/* Robot's IR counts and sonar ranges (world_read_ir(), world_read_sonar())
+ * cast against rays, which satisfy world_sensor_fan() for that ring. */
+void world_ir_cast(struct world *w, const struct world_rays *rays,
+		   size_t robot, struct world_rng *rng,
+		   uint16_t out[HAL_IR_COUNT]);
+void world_sonar_cast(struct world *w, const struct world_rays *rays,
+		      size_t robot, struct world_rng *rng,
+		      int16_t out_cm[HAL_SONAR_COUNT]);
 
 #endif /* SIL_WORLD_INTERNAL_H */
