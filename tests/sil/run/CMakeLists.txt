@@ -26,7 +26,15 @@ add_test(NAME sil_run_exp1_reaches_home COMMAND ${CMAKE_COMMAND}
          -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--seed|1|--quiet|--out|${work}/exp1|--snapshot-every|60
          -DRC=0 -DOUT=success -DFILES=${work}/exp1/result.json|${work}/exp1/object.csv|${work}/exp1/robot_0.csv|${work}/exp1/overview.png
          -P ${check})
-set_tests_properties(sil_run_exp1_reaches_home sil_run_is_deterministic PROPERTIES
+# --threads 1, 2 and 3 give the same result, bit for bit.
+add_test(NAME sil_run_threads_same_result COMMAND ${CMAKE_COMMAND}
+         -DSIL_RUN=$<TARGET_FILE:sil_run> -DSCENARIO=${scen}/exp3.yaml
+         -DWORK=${work}/threads -P ${PROJECT_SOURCE_DIR}/cmake/check_threads.cmake)
+add_test(NAME sil_run_bad_threads COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--threads|0 -DRC=2
+         -DOUT=--threads -P ${check})
+set_tests_properties(sil_run_exp1_reaches_home sil_run_is_deterministic
+                     sil_run_threads_same_result PROPERTIES
                      LABELS no-sanitize TIMEOUT 600)
 
 # Ctrl-C: exit 130, and every result still written whole, marked so.
