@@ -17,6 +17,7 @@ help:
 	@echo "make korebot       cross-build the robot binary khepera_fw into $(BUILD_ARM)/"
 	@echo "make test-korebot  cross-build the robot-side tests and run them under qemu-arm"
 	@echo "make bench         print the simulator's real-time factor and per-robot cost"
+	@echo "                   (BASELINE=other/sil_bench: beside it; BENCH_ARGS=...)"
 	@echo "make clean         remove the build folders"
 
 deps:
@@ -59,9 +60,15 @@ test: test-host test-asan
 	   $(MAKE) --no-print-directory test-korebot; \
 	 else echo "make test: no ARM cross compiler or QEMU: robot tests skipped"; fi
 
+# make bench BASELINE=path/to/another/sil_bench BENCH_ARGS="--threads 2":
+# the baseline runs first with the same arguments, then ours beside it.
 bench: build
-	@if [ -x $(BUILD)/sil/run/sil_bench ]; then $(BUILD)/sil/run/sil_bench; \
-	 else echo "sil_bench is not built yet"; fi
+	@if [ ! -x $(BUILD)/sil/run/sil_bench ]; then echo "sil_bench is not built yet"; \
+	 elif [ -n "$(BASELINE)" ]; then \
+	   echo "baseline: $(BASELINE) $(BENCH_ARGS)"; \
+	   $(BASELINE) $(BENCH_ARGS) > $(BUILD)/bench-baseline.txt && \
+	   $(BUILD)/sil/run/sil_bench $(BENCH_ARGS) --baseline $(BUILD)/bench-baseline.txt; \
+	 else $(BUILD)/sil/run/sil_bench $(BENCH_ARGS); fi
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM) sil_run

@@ -53,6 +53,14 @@ static void set_state(const struct camera_gl *gl,
 	glEnableClientState(GL_COLOR_ARRAY);
 }
 
+void camera_set_raster_threads(unsigned n)
+{
+	char count[16];
+
+	snprintf(count, sizeof(count), "%u", n > 1 ? n : 0);
+	setenv("LP_NUM_THREADS", count, 0);
+}
+
 struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 				   const uint8_t background[3], char *err,
 				   size_t len)
@@ -65,8 +73,9 @@ struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 			 (unsigned)width, (unsigned)height);
 		return NULL;
 	}
-	/* One thread: llvmpipe's workers cost more than these tiny frames
-	 * take, and the simulator runs on one core. */
+	/* One thread unless camera_set_raster_threads() said otherwise:
+	 * llvmpipe's workers cost more than these tiny frames take when the
+	 * simulator runs on one core. */
 	setenv("LP_NUM_THREADS", "0", 0);
 	/*
 	 * llvmpipe mallocs and frees its binning memory every frame (about

@@ -1,7 +1,8 @@
 /*
  * sil_bench.c - the simulator's benchmark (make bench): real-time factor of
  * exp2 and exp3, and the wall time per robot per simulated second as the
- * swarm grows at the thesis's density. Prints figures; asserts nothing.
+ * swarm grows at the thesis's density, beside a peer simulator's figures
+ * and, when given, a baseline's. Prints figures; asserts nothing.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -9,22 +10,94 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "scenario/scenario.h"
 #include "sim.h"
 
 #define DENSITY_PER_M2 0.375 /* thesis section 5.3 */
 
+static const size_t sizes[] = { 16, 64, 256, 1024, 4096 };
+#define SIZE_COUNT (sizeof(sizes) / sizeof(sizes[0]))
+
+/*
+ * Enki (enki-community/enki, commit bb486bf), the 2-D swarm simulator of
+ * the e-puck and Thymio work, as issue #11 measured it on this project's
+ * 2-core machine: Khepera III-sized robots at 0.375 robots/m^2, 9 IR and 5
+ * range sensors at 20 Hz, a 128-pixel line camera at 10 Hz, 10 ms physics,
+ * a Braitenberg random walk; medians of 3 alternating rounds. 0: not
+ * measured.
+ */
+static const double enki_us[SIZE_COUNT] = { 328, 602, 1483, 4429, 0 };
+
+/* Figures read from another sil_bench's output (--baseline). */
+struct baseline {
+	double exp_rtf[2];            /* exp2, exp3; 0: none */
+	double arena_us[SIZE_COUNT];  /* 0: none */
+};
+
+static unsigned bench_threads = 1;
+
 static void usage(void)
 {
 	puts("usage: sil_bench [--span SIM_SECONDS] [--scale-span SIM_SECONDS]\n"
-	     "                 [--max-robots N]\n"
+	     "                 [--max-robots N] [--threads N] [--baseline FILE]\n"
 	     "\n"
 	     "Runs exp2 and exp3 (default 300 simulated seconds each) and open\n"
-	     "arenas of 16, 64, 256 and 1024 robots at 0.375 robots per m^2\n"
-	     "(default 20 simulated seconds each), with full physics and every\n"
-	     "camera rendered at its frame rate, and prints real-time factors,\n"
-	     "the cost per robot per simulated second and where the time went.");
+	     "arenas of 16, 64, 256, 1024 and 4096 robots at 0.375 robots per\n"
+	     "m^2 (default 20 simulated seconds each, up to --max-robots, default\n"
+	     "4096), with full physics and every camera rendered at its frame\n"
+	     "rate, and prints real-time factors, set-up times, the cost per\n"
+	     "robot per simulated second, where the time went, and Enki's cost\n"
+	     "from issue #11 beside ours. --threads N runs sensing, firmware and\n"
+	     "rasterization on N threads (sil_run --threads). --baseline FILE\n"
+	     "reads the printed output of another sil_bench (e.g. one built from\n"
+	     "an older commit, run just before) and adds our speed-up over it.");
+}
+
+static double wall_clock_s(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Lines this program prints (and printed before): "exp3   16 robots
+ * ... 119.0x real time" and the arena table's rows "  16  42.7  0.18
+ * 572.0 ...". Unreadable lines are skipped. */
+static int read_baseline(const char *path, struct baseline *b)
+{
+	char line[512];
+	FILE *f = fopen(path, "r");
+
+	memset(b, 0, sizeof(*b));
+	if (f == NULL) {
+		perror(path);
+		return -1;
+	}
+	while (fgets(line, sizeof(line), f) != NULL) {
+		char name[16];
+		size_t robots, k;
+		double a, wall, us, rtf;
+
+		if (sscanf(line, "%15s %zu robots %*f sim s in %lf wall s %lfx",
+			   name, &robots, &wall, &rtf) == 4) {
+			if (strcmp(name, "exp2") == 0)
+				b->exp_rtf[0] = rtf;
+			else if (strcmp(name, "exp3") == 0)
+				b->exp_rtf[1] = rtf;
+			continue;
+		}
+		if (sscanf(line, " %zu %lf %lf %lf", &robots, &a, &wall,
+			   &us) != 4)
+			continue;
+		for (k = 0; k < SIZE_COUNT; k++)
+			if (sizes[k] == robots)
+				b->arena_us[k] = us;
+	}
+	fclose(f);
+	return 0;
 }
 
 static void print_phases(const struct sim_summary *s)
@@ -42,17 +115,19 @@ static void print_phases(const struct sim_summary *s)
 	       100.0 * (s->wall_time_s - total) / s->wall_time_s : 0.0);
 }
 
-static unsigned bench_threads = 1;
-
-static int run(struct scenario *sc, double span, struct sim_summary *sum)
+/* One run of span simulated seconds; *setup_s is sim_create()'s wall. */
+static int run(struct scenario *sc, double span, struct sim_summary *sum,
+	       double *setup_s)
 {
 	struct sim_options opt = sim_options_default();
 	struct sim *sim;
 	char err[512];
+	double t0 = wall_clock_s();
 
 	opt.until_s = span;
 	opt.threads = bench_threads;
 	sim = sim_create(sc, &opt, err, sizeof(err));
+	*setup_s = wall_clock_s() - t0;
 	if (sim == NULL) {
 		fprintf(stderr, "sil_bench: %s\n", err);
 		return -1;
@@ -66,12 +141,13 @@ static int run(struct scenario *sc, double span, struct sim_summary *sum)
 	return 0;
 }
 
-static int bench_file(const char *name, double span)
+static int bench_file(const char *name, double span, double baseline_rtf)
 {
 	struct scenario_error serr;
 	struct sim_summary sum;
 	struct scenario *sc;
 	char path[1024], buf[1024];
+	double setup;
 	int rc;
 
 	snprintf(path, sizeof(path), "%s/scenarios/%s.yaml", SOURCE_DIR, name);
@@ -82,11 +158,17 @@ static int bench_file(const char *name, double span)
 		scenario_free(sc);
 		return -1;
 	}
-	rc = run(sc, span, &sum);
+	rc = run(sc, span, &sum, &setup);
 	if (rc == 0) {
 		printf("%-5s %4zu robots  %7.1f sim s in %7.2f wall s  "
-		       "%8.1fx real time\n", name, sc->robots.count,
-		       sum.sim_time_s, sum.wall_time_s, sum.real_time_factor);
+		       "%8.1fx real time  (set-up %.3f s)", name,
+		       sc->robots.count, sum.sim_time_s, sum.wall_time_s,
+		       sum.real_time_factor, setup);
+		if (baseline_rtf > 0.0)
+			printf("  %.2fx the baseline's %.1fx",
+			       sum.real_time_factor / baseline_rtf,
+			       baseline_rtf);
+		printf("\n");
 		print_phases(&sum);
 	}
 	scenario_free(sc);
@@ -124,11 +206,21 @@ static struct scenario *open_arena(size_t n)
 	return sc;
 }
 
+static void print_peer_note(void)
+{
+	printf("\nEnki: enki-community/enki commit bb486bf, as measured in "
+	       "issue #11 on this\nproject's 2-core machine (same robots, "
+	       "density, sensors, 128-px camera, 10 ms\nphysics; kinematic 2-D, "
+	       "analytic camera, no firmware, no bus). Compare ratios\nmeasured "
+	       "in one sitting, not absolute figures across machines.\n");
+}
+
 int main(int argc, char **argv)
 {
-	static const size_t sizes[] = { 16, 64, 256, 1024 };
 	double span = 300.0, scale_span = 20.0, base = 0.0;
-	size_t max_robots = 1024, i;
+	size_t max_robots = 4096, i;
+	struct baseline bl;
+	const char *baseline_path = NULL;
 	int a, failed = 0;
 
 	for (a = 1; a < argc; a++) {
@@ -139,37 +231,47 @@ int main(int argc, char **argv)
 			span = atof(argv[++a]);
 		} else if (a + 1 < argc && strcmp(argv[a], "--scale-span") == 0) {
 			scale_span = atof(argv[++a]);
-		} else if (a + 1 < argc && strcmp(argv[a], "--threads") == 0) {
-			bench_threads = (unsigned)atoi(argv[++a]);
 		} else if (a + 1 < argc && strcmp(argv[a], "--max-robots") == 0) {
 			max_robots = (size_t)atol(argv[++a]);
+		} else if (a + 1 < argc && strcmp(argv[a], "--threads") == 0) {
+			bench_threads = (unsigned)atoi(argv[++a]);
+		} else if (a + 1 < argc && strcmp(argv[a], "--baseline") == 0) {
+			baseline_path = argv[++a];
 		} else {
 			fprintf(stderr, "sil_bench: unknown argument '%s'\n",
 				argv[a]);
 			return 2;
 		}
 	}
-	if (!(span > 0.0) || !(scale_span > 0.0)) {
-		fprintf(stderr, "sil_bench: spans must be positive\n");
+	if (!(span > 0.0) || !(scale_span > 0.0) || bench_threads < 1 ||
+	    bench_threads > 256) {
+		fprintf(stderr, "sil_bench: spans must be positive, threads "
+			"1..256\n");
 		return 2;
 	}
+	memset(&bl, 0, sizeof(bl));
+	if (baseline_path != NULL && read_baseline(baseline_path, &bl) != 0)
+		return 2;
 
-	printf("Thesis scenarios, %.0f simulated seconds each:\n", span);
-	failed |= bench_file("exp2", span) != 0;
-	failed |= bench_file("exp3", span) != 0;
+	printf("Thesis scenarios, %.0f simulated seconds each, %u thread%s:\n",
+	       span, bench_threads, bench_threads > 1 ? "s" : "");
+	failed |= bench_file("exp2", span, bl.exp_rtf[0]) != 0;
+	failed |= bench_file("exp3", span, bl.exp_rtf[1]) != 0;
 
 	printf("\nOpen arenas at %.3f robots/m^2, %.0f simulated seconds each:\n",
 	       DENSITY_PER_M2, scale_span);
-	printf("robots   arena m^2   wall s   us/robot/sim-s   vs 16\n");
-	for (i = 0; i < sizeof(sizes) / sizeof(sizes[0]); i++) {
+	printf("robots   arena m^2   wall s   us/robot/sim-s   vs 16   set-up s"
+	       "   Enki us   Enki/ours%s\n",
+	       baseline_path ? "   baseline us   speed-up" : "");
+	for (i = 0; i < SIZE_COUNT; i++) {
 		struct sim_summary sum;
 		struct scenario *sc;
-		double cost;
+		double cost, setup;
 
 		if (sizes[i] > max_robots)
 			break;
 		sc = open_arena(sizes[i]);
-		if (sc == NULL || run(sc, scale_span, &sum) != 0) {
+		if (sc == NULL || run(sc, scale_span, &sum, &setup) != 0) {
 			scenario_free(sc);
 			failed = 1;
 			continue;
@@ -177,11 +279,21 @@ int main(int argc, char **argv)
 		cost = 1e6 * sum.wall_time_s / ((double)sizes[i] * sum.sim_time_s);
 		if (i == 0)
 			base = cost;
-		printf("%6zu   %9.1f   %6.2f   %14.1f   %5.2f\n", sizes[i],
-		       sc->arena.width * sc->arena.height, sum.wall_time_s,
-		       cost, base > 0.0 ? cost / base : 0.0);
+		printf("%6zu   %9.1f   %6.2f   %14.1f   %5.2f   %8.3f",
+		       sizes[i], sc->arena.width * sc->arena.height,
+		       sum.wall_time_s, cost, base > 0.0 ? cost / base : 0.0,
+		       setup);
+		if (enki_us[i] > 0.0)
+			printf("   %7.0f   %9.2f", enki_us[i], enki_us[i] / cost);
+		else
+			printf("   %7s   %9s", "-", "-");
+		if (baseline_path != NULL && bl.arena_us[i] > 0.0)
+			printf("   %11.1f   %8.2f", bl.arena_us[i],
+			       bl.arena_us[i] / cost);
+		printf("\n");
 		print_phases(&sum);
 		scenario_free(sc);
 	}
+	print_peer_note();
 	return failed ? 1 : 0;
 }
