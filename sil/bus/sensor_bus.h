@@ -50,8 +50,10 @@ struct sensor_bus;
  * NULL, which makes that command a no-op. robot_count >= 1 and tick_s > 0.
  * The lockstep guarantee (deliver hands over everything published) holds
  * for memq:// only. Set-up costs 0.2-0.3 s at 1024 robots (LCM resolves
- * every channel against every subscription once, here). A bus and its HALs
- * are used by one thread at a time.
+ * every channel against every subscription once, here). The bus is used by
+ * one thread at a time; between deliveries, different robots' HALs may be
+ * used on different threads at once (each HAL by one thread), provided the
+ * actuator callbacks allow it.
  */
 struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
 				     const char *log_path,

@@ -61,6 +61,25 @@ void camera_rig_destroy(struct camera_rig *rig);
 int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
 		      const uint8_t *want, uint8_t *lines);
 
+/* How camera_rig_render_parts() gets its parts run: call fn(arg, p) once
+ * for every p in 0..parts-1, on any threads, and return when all are
+ * done. */
+typedef void camera_part_fn(void *arg, unsigned part);
+typedef void camera_runner(void *ctx, unsigned parts, camera_part_fn *fn,
+			   void *arg);
+
+/*
+ * camera_rig_render(), with the cameras' geometry (culling, clipping) and
+ * band reduction split into parts (1..CAMERA_MAX_PARTS) of consecutive
+ * cameras that run(ctx, ...) may run on threads at once; the draw stays on
+ * the caller's. run NULL: the parts one after the other. The triangles,
+ * their order and so the lines are those of camera_rig_render().
+ */
+#define CAMERA_MAX_PARTS 256u
+int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
+			    const uint8_t *want, uint8_t *lines,
+			    unsigned parts, camera_runner *run, void *ctx);
+
 /*
  * The flat, unlit colour (RGB) every camera renders for a scene colour:
  * SCENE_GREY is what walls and blocks are drawn in. Unknown values give the

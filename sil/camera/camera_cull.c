@@ -281,13 +281,25 @@ void camera_grid_query(struct camera_grid *g, const struct camera_wedge *w,
 		       uint32_t *robots_out, size_t *robot_n,
 		       uint32_t *boxes_out, size_t *box_n)
 {
+	camera_grid_query_marked(g, g->box_seen, &g->stamp, w, robots, self,
+				 robots_out, robot_n, boxes_out, box_n);
+}
+
+void camera_grid_query_marked(const struct camera_grid *g,
+			      uint32_t *box_seen, uint32_t *stamp,
+			      const struct camera_wedge *w,
+			      const struct scene_cylinder *robots,
+			      size_t self, uint32_t *robots_out,
+			      size_t *robot_n, uint32_t *boxes_out,
+			      size_t *box_n)
+{
 	double half_diag = g->cell * 0.7072;
 	uint32_t i, j, i0, i1, j0, j1, k;
 	size_t nr = 0, nb = 0;
 
-	if (++g->stamp == 0) {
-		memset(g->box_seen, 0, g->box_count * sizeof(*g->box_seen));
-		g->stamp = 1;
+	if (++*stamp == 0) {
+		memset(box_seen, 0, g->box_count * sizeof(*box_seen));
+		*stamp = 1;
 	}
 	wedge_cells(g, w, &i0, &i1, &j0, &j1);
 	for (j = j0; j <= j1; j++) {
@@ -314,9 +326,9 @@ void camera_grid_query(struct camera_grid *g, const struct camera_wedge *w,
 				uint32_t b = g->box_items[k];
 				const double *s = &g->box_circle[3 * b];
 
-				if (g->box_seen[b] == g->stamp)
+				if (box_seen[b] == *stamp)
 					continue;
-				g->box_seen[b] = g->stamp;
+				box_seen[b] = *stamp;
 				if (camera_wedge_hits_circle(w, s[0], s[1],
 							     s[2]))
 					boxes_out[nb++] = b;

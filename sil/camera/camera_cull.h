@@ -70,6 +70,17 @@ void camera_grid_query(struct camera_grid *g, const struct camera_wedge *w,
 		       uint32_t *robots_out, size_t *robot_n,
 		       uint32_t *boxes_out, size_t *box_n);
 
+/* The same, with the caller's own marks (box_count entries, and their
+ * stamp, both zero at first) instead of g's, so that queries on different
+ * threads may run at once. */
+void camera_grid_query_marked(const struct camera_grid *g,
+			      uint32_t *box_seen, uint32_t *stamp,
+			      const struct camera_wedge *w,
+			      const struct scene_cylinder *robots,
+			      size_t self, uint32_t *robots_out,
+			      size_t *robot_n, uint32_t *boxes_out,
+			      size_t *box_n);
+
 void camera_grid_free(struct camera_grid *g);
 
 #endif /* SIL_CAMERA_CULL_H */

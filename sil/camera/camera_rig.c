@@ -27,6 +27,17 @@
 #define NEAR_PLANE_M 0.01
 #define COLOURS 5
 
+/* One part's scratch: its cameras' triangles and culling lists. */
+struct rig_part {
+	struct camera_vbuf vbuf;
+	uint32_t *cand_robots;   /* robot_count */
+	uint32_t *cand_boxes;    /* box_count + 1 */
+	uint32_t *box_seen;      /* box_count + 1, with its stamp */
+	uint32_t stamp;
+	size_t items;
+	uint32_t first, end;     /* its strips */
+};
+
 struct camera_rig {
 	struct camera_params p;
 	size_t robot_count;
@@ -35,9 +46,10 @@ struct camera_rig {
 	struct camera_gl *gl;
 	uint8_t *pixels;            /* read back: fb_width x used rows, RGBA */
 	uint32_t *slot_robot;       /* the robot in each strip this frame */
-	uint32_t *cand_robots;
-	uint32_t *cand_boxes;
-	struct camera_vbuf vbuf;
+	struct rig_part *parts;     /* part_cap of them, made as needed */
+	unsigned part_cap;
+	size_t parts_box_count;     /* what their box arrays hold */
+	struct camera_vbuf vbuf;    /* every part's triangles, in order */
 	struct camera_grid grid;
 	int have_static;            /* the copy below matches the grid */
 	double arena_width, arena_height;
@@ -47,6 +59,8 @@ struct camera_rig {
 	uint8_t rgba[COLOURS][4];
 	struct camera_rig_stats stats;
 };
+
+static void free_parts(struct camera_rig *rig);
 
 /* Strips across: about as wide as tall a framebuffer, at most N. */
 static int layout(const struct camera_params *p, size_t n, uint32_t *cols,
@@ -96,8 +110,7 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 	rig->pixels = malloc((size_t)rig->fb_width * rig->rows *
 			     p->band_rows * 4);
 	rig->slot_robot = calloc(robot_count, sizeof(*rig->slot_robot));
-	rig->cand_robots = calloc(robot_count, sizeof(*rig->cand_robots));
-	if (!rig->pixels || !rig->slot_robot || !rig->cand_robots)
+	if (!rig->pixels || !rig->slot_robot)
 		goto out_of_memory;
 	for (c = 0; c < COLOURS; c++) {
 		camera_colour_rgb((enum scene_colour)c, rig->rgba[c]);
@@ -123,13 +136,56 @@ void camera_rig_destroy(struct camera_rig *rig)
 	camera_gl_destroy(rig->gl);
 	camera_grid_free(&rig->grid);
 	camera_vbuf_free(&rig->vbuf);
+	free_parts(rig);
 	free(rig->pixels);
 	free(rig->slot_robot);
-	free(rig->cand_robots);
-	free(rig->cand_boxes);
 	free(rig->boxes);
 	free(rig->corners);
 	free(rig);
+}
+
+static void free_parts(struct camera_rig *rig)
+{
+	unsigned k;
+
+	for (k = 0; k < rig->part_cap; k++) {
+		camera_vbuf_free(&rig->parts[k].vbuf);
+		free(rig->parts[k].cand_robots);
+		free(rig->parts[k].cand_boxes);
+		free(rig->parts[k].box_seen);
+	}
+	free(rig->parts);
+	rig->parts = NULL;
+	rig->part_cap = 0;
+}
+
+/* n parts, each with room for the current static boxes; 0 or -1. */
+static int make_parts(struct camera_rig *rig, unsigned n)
+{
+	size_t boxes = rig->box_count + 1;
+	unsigned k;
+
+	if (rig->part_cap >= n && rig->parts_box_count == rig->box_count)
+		return 0;
+	free_parts(rig);
+	rig->parts = calloc(n, sizeof(*rig->parts));
+	if (rig->parts == NULL)
+		return -1;
+	rig->part_cap = n;
+	rig->parts_box_count = rig->box_count;
+	for (k = 0; k < n; k++) {
+		struct rig_part *pt = &rig->parts[k];
+
+		pt->cand_robots = calloc(rig->robot_count,
+					 sizeof(*pt->cand_robots));
+		pt->cand_boxes = calloc(boxes, sizeof(*pt->cand_boxes));
+		pt->box_seen = calloc(boxes, sizeof(*pt->box_seen));
+		if (!pt->cand_robots || !pt->cand_boxes || !pt->box_seen) {
+			free_parts(rig);
+			return -1;
+		}
+	}
+	return 0;
 }
 
 static int same_static(const struct camera_rig *rig, const struct scene *s)
@@ -150,13 +206,12 @@ static int sync_static(struct camera_rig *rig, const struct scene *s)
 	if (same_static(rig, s))
 		return 0;
 	rig->have_static = 0;
+	free_parts(rig); /* their box arrays and marks are for the old boxes */
 	free(rig->boxes);
 	free(rig->corners);
-	free(rig->cand_boxes);
 	rig->boxes = malloc((n + 1) * sizeof(*rig->boxes));
 	rig->corners = malloc((n + 1) * sizeof(*rig->corners));
-	rig->cand_boxes = malloc((n + 1) * sizeof(*rig->cand_boxes));
-	if (!rig->boxes || !rig->corners || !rig->cand_boxes)
+	if (!rig->boxes || !rig->corners)
 		return -1;
 	if (n > 0)
 		memcpy(rig->boxes, s->boxes, n * sizeof(*s->boxes));
@@ -179,9 +234,10 @@ static const uint8_t *colour_of(const struct camera_rig *rig,
 	return rig->rgba[(unsigned)c < COLOURS ? (unsigned)c : SCENE_GREY];
 }
 
-/* Make robot i's view into strip slot; returns the items it considered. */
-static size_t make_camera(struct camera_rig *rig, const struct scene *s,
-			  size_t i, uint32_t slot)
+/* Make robot i's view into strip slot with part pt's scratch; returns the
+ * items it considered. */
+static size_t make_camera(const struct camera_rig *rig, const struct scene *s,
+			  size_t i, uint32_t slot, struct rig_part *pt)
 {
 	const struct scene_cylinder *self = &s->robots[i];
 	const struct scene_cylinder *fixed[2] = { &s->home, &s->object };
@@ -195,8 +251,9 @@ static size_t make_camera(struct camera_rig *rig, const struct scene *s,
 	camera_view_init(&v, &rig->p, self, near, slot % rig->cols,
 			 slot / rig->cols, rig->cols, rig->rows);
 	camera_wedge_init(&w, &v);
-	camera_grid_query(&rig->grid, &w, s->robots, i, rig->cand_robots, &nr,
-			  rig->cand_boxes, &nb);
+	camera_grid_query_marked(&rig->grid, pt->box_seen, &pt->stamp, &w,
+				 s->robots, i, pt->cand_robots, &nr,
+				 pt->cand_boxes, &nb);
 	items = nr + nb;
 	for (k = 0; k < 2; k++) {
 		const struct scene_cylinder *c = fixed[k];
@@ -204,69 +261,176 @@ static size_t make_camera(struct camera_rig *rig, const struct scene *s,
 		if (!camera_wedge_hits_circle(&w, c->x, c->y, c->radius))
 			continue;
 		camera_shape_cylinder(&v, c, colour_of(rig, c->colour),
-				      &rig->vbuf);
+				      &pt->vbuf);
 		items++;
 	}
 	for (k = 0; k < nb; k++)
-		camera_shape_box(&v, &rig->corners[rig->cand_boxes[k]],
-				 rig->rgba[SCENE_GREY], &rig->vbuf);
+		camera_shape_box(&v, &rig->corners[pt->cand_boxes[k]],
+				 rig->rgba[SCENE_GREY], &pt->vbuf);
 	for (k = 0; k < nr; k++) {
 		const struct scene_cylinder *r;
 
-		r = &s->robots[rig->cand_robots[k]];
+		r = &s->robots[pt->cand_robots[k]];
 		camera_shape_cylinder(&v, r, colour_of(rig, r->colour),
-				      &rig->vbuf);
+				      &pt->vbuf);
 	}
 	return items;
 }
 
-int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
-		      const uint8_t *want, uint8_t *lines)
-{
-	const struct camera_params *p;
-	size_t i, items = 0, line_bytes;
-	uint32_t slots = 0, s, used_rows;
+struct render_job {
+	struct camera_rig *rig;
+	const struct scene *scene;
+	uint8_t *lines;
+};
 
-	if (rig == NULL || scene == NULL || lines == NULL ||
-	    scene->robot_count > rig->robot_count ||
-	    (scene->robot_count > 0 && scene->robots == NULL) ||
-	    (scene->box_count > 0 && scene->boxes == NULL))
-		return -1;
-	p = &rig->p;
-	memset(&rig->stats, 0, sizeof(rig->stats));
-	if (sync_static(rig, scene) != 0)
-		return -1;
-	camera_grid_place_robots(&rig->grid, scene->robots,
-				 scene->robot_count);
-	camera_vbuf_clear(&rig->vbuf);
-	for (i = 0; i < scene->robot_count; i++) {
-		if (want != NULL && !want[i])
-			continue;
-		items += make_camera(rig, scene, i, slots);
-		rig->slot_robot[slots++] = (uint32_t)i;
-	}
-	if (slots == 0)
-		return 0;
-	if (rig->vbuf.failed)
-		return -1;
-	used_rows = (slots + rig->cols - 1) / rig->cols;
-	if (camera_gl_draw(rig->gl, rig->vbuf.v, rig->vbuf.count,
-			   used_rows * p->band_rows, rig->pixels) != 0)
-		return -1;
-	line_bytes = (size_t)p->width_px * 3;
-	for (s = 0; s < slots; s++) {
+/* Part k's cameras' triangles, into its own buffer. */
+static void build_part(void *arg, unsigned k)
+{
+	const struct render_job *job = arg;
+	struct camera_rig *rig = job->rig;
+	struct rig_part *pt = &rig->parts[k];
+	uint32_t slot;
+
+	camera_vbuf_clear(&pt->vbuf);
+	pt->items = 0;
+	for (slot = pt->first; slot < pt->end; slot++)
+		pt->items += make_camera(rig, job->scene,
+					 rig->slot_robot[slot], slot, pt);
+}
+
+/* Part k's strips, each reduced to its camera's line. */
+static void reduce_part(void *arg, unsigned k)
+{
+	const struct render_job *job = arg;
+	const struct camera_rig *rig = job->rig;
+	const struct camera_params *p = &rig->p;
+	const struct rig_part *pt = &rig->parts[k];
+	size_t line_bytes = (size_t)p->width_px * 3;
+	uint32_t s;
+
+	for (s = pt->first; s < pt->end; s++) {
 		size_t x0 = (size_t)(s % rig->cols) * p->width_px;
 		size_t y0 = (size_t)(s / rig->cols) * p->band_rows;
 
 		camera_band_reduce(rig->pixels +
 				   (y0 * rig->fb_width + x0) * 4,
 				   rig->fb_width, p->width_px, p->band_rows,
-				   lines + rig->slot_robot[s] * line_bytes);
+				   job->lines + rig->slot_robot[s] * line_bytes);
 	}
+}
+
+static void run_serially(unsigned parts, camera_part_fn *fn, void *arg)
+{
+	unsigned k;
+
+	for (k = 0; k < parts; k++)
+		fn(arg, k);
+}
+
+/* Every part's triangles after one another, in part order, into the
+ * rig's buffer: the stream one part would have made. */
+static int gather_parts(struct camera_rig *rig, unsigned parts)
+{
+	struct camera_vbuf *all = &rig->vbuf;
+	size_t total = 0, at = 0;
+	unsigned k;
+
+	for (k = 0; k < parts; k++) {
+		if (rig->parts[k].vbuf.failed)
+			return -1;
+		total += rig->parts[k].vbuf.count;
+	}
+	if (total > all->cap) {
+		struct camera_vertex *v = realloc(all->v, total * sizeof(*v));
+
+		if (v == NULL)
+			return -1;
+		all->v = v;
+		all->cap = total;
+	}
+	for (k = 0; k < parts; k++) {
+		const struct camera_vbuf *b = &rig->parts[k].vbuf;
+
+		if (b->count > 0)
+			memcpy(all->v + at, b->v, b->count * sizeof(*b->v));
+		at += b->count;
+	}
+	all->count = total;
+	all->failed = 0;
+	return 0;
+}
+
+int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
+			    const uint8_t *want, uint8_t *lines,
+			    unsigned parts, camera_runner *run, void *ctx)
+{
+	const struct camera_params *p;
+	const struct camera_vbuf *tris;
+	struct render_job job;
+	size_t i, items = 0;
+	uint32_t slots = 0, used_rows;
+	unsigned k;
+
+	if (rig == NULL || scene == NULL || lines == NULL ||
+	    scene->robot_count > rig->robot_count ||
+	    (scene->robot_count > 0 && scene->robots == NULL) ||
+	    (scene->box_count > 0 && scene->boxes == NULL) ||
+	    parts == 0 || parts > CAMERA_MAX_PARTS)
+		return -1;
+	p = &rig->p;
+	memset(&rig->stats, 0, sizeof(rig->stats));
+	if (sync_static(rig, scene) != 0 || make_parts(rig, parts) != 0)
+		return -1;
+	camera_grid_place_robots(&rig->grid, scene->robots,
+				 scene->robot_count);
+	for (i = 0; i < scene->robot_count; i++) {
+		if (want != NULL && !want[i])
+			continue;
+		rig->slot_robot[slots++] = (uint32_t)i;
+	}
+	if (slots == 0)
+		return 0;
+	for (k = 0; k < parts; k++) {
+		rig->parts[k].first = (uint32_t)((uint64_t)slots * k / parts);
+		rig->parts[k].end = (uint32_t)((uint64_t)slots * (k + 1) / parts);
+	}
+	job.rig = rig;
+	job.scene = scene;
+	job.lines = lines;
+	if (run != NULL && parts > 1)
+		run(ctx, parts, build_part, &job);
+	else
+		run_serially(parts, build_part, &job);
+	/* One part's buffer is the stream itself. */
+	if (parts == 1)
+		tris = &rig->parts[0].vbuf;
+	else if (gather_parts(rig, parts) == 0)
+		tris = &rig->vbuf;
+	else
+		return -1;
+	if (tris->failed)
+		return -1;
+	for (k = 0; k < parts; k++)
+		items += rig->parts[k].items;
+	used_rows = (slots + rig->cols - 1) / rig->cols;
+	if (camera_gl_draw(rig->gl, tris->v, tris->count,
+			   used_rows * p->band_rows, rig->pixels) != 0)
+		return -1;
+	if (run != NULL && parts > 1)
+		run(ctx, parts, reduce_part, &job);
+	else
+		run_serially(parts, reduce_part, &job);
 	rig->stats.cameras = slots;
 	rig->stats.candidates = items;
-	rig->stats.triangles = rig->vbuf.count / 3;
+	rig->stats.triangles = tris->count / 3;
 	return 0;
+}
+
+int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
+		      const uint8_t *want, uint8_t *lines)
+{
+	return camera_rig_render_parts(rig, scene, want, lines, 1, NULL,
+				       NULL);
 }
 
 void camera_rig_stats(const struct camera_rig *rig,

@@ -29,7 +29,8 @@ struct sim_command {
 };
 
 struct sim;
-typedef void sim_job(struct sim *s, unsigned part, size_t from, size_t to);
+/* Part t of a job; every part of it may run at once. */
+typedef void sim_job(void *arg, unsigned part);
 
 /* The worker threads: each runs part t of a job, the caller part 0. */
 struct sim_pool {
@@ -41,6 +42,7 @@ struct sim_pool {
 	unsigned busy;          /* workers still in the current job */
 	bool quit;
 	sim_job *job;
+	void *arg;
 };
 
 struct sim {
@@ -130,7 +132,6 @@ static void *pool_worker(void *arg)
 	struct sim_pool *p = &s->pool;
 	unsigned long seen = 0;
 	unsigned part;
-	size_t from, to;
 
 	/* Each worker keeps its own part number. */
 	pthread_mutex_lock(&p->lock);
@@ -148,8 +149,7 @@ static void *pool_worker(void *arg)
 		seen = p->generation;
 		pthread_mutex_unlock(&p->lock);
 
-		part_range(s, part, &from, &to);
-		p->job(s, part, from, to);
+		p->job(p->arg, part);
 
 		pthread_mutex_lock(&p->lock);
 		if (--p->busy == 0)
@@ -160,28 +160,37 @@ static void *pool_worker(void *arg)
 	return NULL;
 }
 
-/* Run job over every robot: part 0 here, the others on the workers. */
-static void run_parts(struct sim *s, sim_job *job)
+/* Run every part of job: part 0 here, the others on the workers. */
+static void run_job(struct sim *s, sim_job *job, void *arg)
 {
 	struct sim_pool *p = &s->pool;
-	size_t from, to;
 
 	if (s->threads > 1) {
 		pthread_mutex_lock(&p->lock);
 		p->job = job;
+		p->arg = arg;
 		p->busy = s->threads - 1;
 		p->generation++;
 		pthread_cond_broadcast(&p->go);
 		pthread_mutex_unlock(&p->lock);
 	}
-	part_range(s, 0, &from, &to);
-	job(s, 0, from, to);
+	job(arg, 0);
 	if (s->threads > 1) {
 		pthread_mutex_lock(&p->lock);
 		while (p->busy > 0)
 			pthread_cond_wait(&p->done, &p->lock);
 		pthread_mutex_unlock(&p->lock);
 	}
+}
+
+/* The camera's parts on the workers (parts is always s->threads). */
+static void run_camera_parts(void *ctx, unsigned parts, camera_part_fn *fn,
+			     void *arg)
+{
+	struct sim *s = ctx;
+
+	(void)parts;
+	run_job(s, fn, arg);
 }
 
 static void pool_stop(struct sim *s)
@@ -288,6 +297,8 @@ struct sim *sim_create(const struct scenario *sc,
 	s->robots = sc->robots.count;
 	s->last_guide_s = -1.0;
 	s->threads = s->opt.threads > 1 ? s->opt.threads : 1;
+	if (s->threads > CAMERA_MAX_PARTS)
+		s->threads = CAMERA_MAX_PARTS;
 	if (s->threads > s->robots)
 		s->threads = s->robots > 0 ? (unsigned)s->robots : 1;
 
@@ -368,21 +379,23 @@ static void charge(struct sim *s, enum sim_phase phase, double *mark)
 	*mark = now;
 }
 
-static void sense_part(struct sim *s, unsigned part, size_t from, size_t to)
+static void sense_part(void *arg, unsigned part)
 {
-	size_t i;
+	struct sim *s = arg;
+	size_t i, from, to;
 
+	part_range(s, part, &from, &to);
 	for (i = from; i < to; i++)
 		world_sensing_read(s->sensing, part, i, &s->noise[i], s->ir[i],
 				   s->sonar[i]);
 }
 
-static void firmware_part(struct sim *s, unsigned part, size_t from,
-			  size_t to)
+static void firmware_part(void *arg, unsigned part)
 {
-	size_t i;
+	struct sim *s = arg;
+	size_t i, from, to;
 
-	(void)part;
+	part_range(s, part, &from, &to);
 	for (i = from; i < to; i++)
 		fw_step(&s->fw[i], sensor_bus_hal(s->bus, i));
 }
@@ -397,14 +410,15 @@ static int publish_sensors(struct sim *s, int with_image)
 	int rc;
 
 	if (with_image) {
-		if (camera_rig_render(s->rig, world_scene(s->world), NULL,
-				      s->lines) != 0)
+		if (camera_rig_render_parts(s->rig, world_scene(s->world),
+					    NULL, s->lines, s->threads,
+					    run_camera_parts, s) != 0)
 			return -1;
 		s->image_sequence++;
 		charge(s, SIM_PHASE_CAMERA, &mark);
 	}
 	world_sensing_update(s->sensing);
-	run_parts(s, sense_part);
+	run_job(s, sense_part, s);
 	charge(s, SIM_PHASE_SENSORS, &mark);
 	memset(&smp, 0, sizeof(smp));
 	smp.has_image = with_image;
@@ -583,7 +597,7 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 				break;
 			}
 			mark = wall_clock_s();
-			run_parts(s, firmware_part);
+			run_job(s, firmware_part, s);
 			apply_commands(s);
 			charge(s, SIM_PHASE_FIRMWARE, &mark);
 			if (track_guides(s, t) != 0) {

@@ -1,7 +1,7 @@
 /*
  * test_camera_rig.c - the rig as a whole: many cameras in one framebuffer
- * without bleeding into each other, determinism, want[], static changes
- * and bad arguments.
+ * without bleeding into each other, determinism, want[], static changes,
+ * the same lines when the work is split into parts, and bad arguments.
  */
 #include <math.h>
 #include <setjmp.h>
@@ -246,6 +246,59 @@ static void bad_arguments_fail(void **state)
 	camera_rig_destroy(NULL);
 }
 
+/* Runs the parts in reverse, as threads might finish. */
+static void run_backwards(void *ctx, unsigned parts, camera_part_fn *fn,
+			  void *arg)
+{
+	unsigned *calls = ctx;
+
+	while (parts-- > 0) {
+		fn(arg, parts);
+		++*calls;
+	}
+}
+
+static void parts_give_the_same_lines(void **state)
+{
+	static uint8_t one[CROWD * LINE_BYTES], split[CROWD * LINE_BYTES];
+	struct camera_rig *rig;
+	struct test_scene t;
+	uint8_t want[CROWD];
+	unsigned parts, calls = 0;
+	size_t i;
+	char classes[TEST_WIDTH + 1];
+	int seen = 0;
+
+	(void)state;
+	crowd(&t);
+	for (i = 0; i < CROWD; i++)
+		want[i] = i % 7 != 3; /* some cameras skipped */
+	rig = make_rig(CROWD);
+	assert_int_equal(camera_rig_render(rig, &t.s, want, one), 0);
+	for (i = 0; i < CROWD; i++) {
+		test_classify(one + i * LINE_BYTES, TEST_WIDTH, classes);
+		seen += TEST_WIDTH - test_count(classes, '.');
+	}
+	assert_true(seen > 100); /* the crowd sees itself */
+	for (parts = 1; parts <= 7; parts++) {
+		/* both zero where a camera was skipped */
+		memset(split, 0, sizeof(split));
+		assert_int_equal(camera_rig_render_parts(rig, &t.s, want,
+							 split, parts,
+							 run_backwards,
+							 &calls), 0);
+		assert_memory_equal(one, split, sizeof(one));
+	}
+	/* parts 2..7 went through the runner, twice each (geometry, band) */
+	assert_int_equal(calls, 2 * (2 + 3 + 4 + 5 + 6 + 7));
+	assert_int_equal(camera_rig_render_parts(rig, &t.s, want, split, 0,
+						 NULL, NULL), -1);
+	assert_int_equal(camera_rig_render_parts(rig, &t.s, want, split,
+						 CAMERA_MAX_PARTS + 1, NULL,
+						 NULL), -1);
+	camera_rig_destroy(rig);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -255,6 +308,7 @@ int main(void)
 		cmocka_unit_test(changed_walls_are_seen),
 		cmocka_unit_test(fewer_robots_than_cameras_is_fine),
 		cmocka_unit_test(a_lost_robot_breaks_nothing),
+		cmocka_unit_test(parts_give_the_same_lines),
 		cmocka_unit_test(bad_arguments_fail),
 	};
 
