@@ -30,8 +30,7 @@
  * delivery below is such a provider without the memq:// queue's pipe.
  */
 int lcm_try_enqueue_message(lcm_t *lcm, const char *channel);
-int lcm_dispatch_handlers(lcm_t *lcm, lcm_recv_buf_t *buf,
-			  const char *channel);
+int lcm_dispatch_handlers(lcm_t *lcm, lcm_recv_buf_t *buf, const char *channel);
 
 /* "KHEPERA" + 20 digits + "/SENSORS" + NUL fits. */
 #define CHANNEL_MAX 40
@@ -55,22 +54,22 @@ struct bus_letter {
 
 struct sensor_bus {
 	lcm_t *lcm;
-	lcm_eventlog_t *log;  /* NULL without --lcm-log */
+	lcm_eventlog_t *log; /* NULL without --lcm-log */
 	struct sim_clock clock;
 	struct sim_actuators act;
 	size_t robot_count;
 	struct bus_port *ports;
 
-	uint8_t *wire;        /* encoding buffer, reused for every message */
+	uint8_t *wire; /* encoding buffer, reused for every message */
 	size_t wire_cap;
 
-	bool memq;            /* in-process: the bus delivers, no provider */
-	bool priming;         /* messages now only resolve channels: drop */
-	uint8_t *outbox;      /* memq://: the encoded messages, in order */
+	bool memq;       /* in-process: the bus delivers, no provider */
+	bool priming;    /* messages now only resolve channels: drop */
+	uint8_t *outbox; /* memq://: the encoded messages, in order */
 	size_t outbox_len, outbox_cap;
 	struct bus_letter *letters; /* memq://: one per message in outbox */
 	size_t letter_count, letter_cap;
-	int delivered;        /* by the sensor_bus_deliver() under way */
+	int delivered; /* by the sensor_bus_deliver() under way */
 	bool deliver_failed;
 	char error[ERROR_MAX];
 };
@@ -229,8 +228,8 @@ static int prime_channels(struct sensor_bus *bus, char *err, size_t len)
 		return 0;
 	bus->priming = true;
 	for (sent = 0; sent < bus->robot_count; sent++)
-		if (dispatch(bus, bus->ports[sent].channel, &nothing, 0,
-			     0) != 0)
+		if (dispatch(bus, bus->ports[sent].channel, &nothing, 0, 0) !=
+		    0)
 			break;
 	bus->priming = false;
 	if (sent < bus->robot_count) {
@@ -240,10 +239,9 @@ static int prime_channels(struct sensor_bus *bus, char *err, size_t len)
 	return 0;
 }
 
-struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
-				     const char *log_path,
-				     const struct sim_actuators *act,
-				     double tick_s, char *err, size_t len)
+struct sensor_bus *sensor_bus_create(
+	const char *url, size_t robot_count, const char *log_path,
+	const struct sim_actuators *act, double tick_s, char *err, size_t len)
 {
 	struct sensor_bus *bus;
 	char scratch[ERROR_MAX];
@@ -261,7 +259,8 @@ struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
 		return NULL;
 	}
 	if (!(tick_s > 0.0) || !isfinite(tick_s)) {
-		snprintf(err, len, "sensor bus: tick %g s is not a positive time",
+		snprintf(err, len,
+			 "sensor bus: tick %g s is not a positive time",
 			 tick_s);
 		return NULL;
 	}
@@ -509,7 +508,8 @@ int sensor_bus_deliver(struct sensor_bus *bus)
 	bus->delivered = 0;
 	bus->deliver_failed = false;
 	if (bus->memq && deliver_letters(bus) != 0) {
-		set_error(bus, "deliver: LCM found no subscriber for a message");
+		set_error(bus,
+			  "deliver: LCM found no subscriber for a message");
 		return -1;
 	}
 	/* Then handle whatever else is there, never waiting: all of it for

@@ -30,30 +30,30 @@
 /* One part's scratch: its cameras' triangles and culling lists. */
 struct rig_part {
 	struct camera_vbuf vbuf;
-	uint32_t *cand_robots;   /* robot_count */
-	uint32_t *cand_boxes;    /* box_count + 1 */
-	uint32_t *box_seen;      /* box_count + 1, with its stamp */
+	uint32_t *cand_robots; /* robot_count */
+	uint32_t *cand_boxes;  /* box_count + 1 */
+	uint32_t *box_seen;    /* box_count + 1, with its stamp */
 	uint32_t stamp;
 	size_t items;
-	uint32_t first, end;     /* its strips */
+	uint32_t first, end; /* its strips */
 };
 
 struct camera_rig {
 	struct camera_params p;
 	size_t robot_count;
-	uint32_t cols, rows;        /* strips across and down */
-	uint32_t fb_width;          /* framebuffer width, pixels */
+	uint32_t cols, rows; /* strips across and down */
+	uint32_t fb_width;   /* framebuffer width, pixels */
 	struct camera_gl *gl;
-	uint8_t *pixels;            /* read back: fb_width x used rows, RGBA */
-	uint32_t *slot_robot;       /* the robot in each strip this frame */
-	struct rig_part *parts;     /* part_cap of them, made as needed */
+	uint8_t *pixels;        /* read back: fb_width x used rows, RGBA */
+	uint32_t *slot_robot;   /* the robot in each strip this frame */
+	struct rig_part *parts; /* part_cap of them, made as needed */
 	unsigned part_cap;
-	size_t parts_box_count;     /* what their box arrays hold */
-	struct camera_vbuf vbuf;    /* every part's triangles, in order */
+	size_t parts_box_count;  /* what their box arrays hold */
+	struct camera_vbuf vbuf; /* every part's triangles, in order */
 	struct camera_grid grid;
-	int have_static;            /* the copy below matches the grid */
+	int have_static; /* the copy below matches the grid */
 	double arena_width, arena_height;
-	struct scene_box *boxes;    /* copy of the static boxes */
+	struct scene_box *boxes; /* copy of the static boxes */
 	struct camera_box_corners *corners;
 	size_t box_count;
 	uint8_t rgba[COLOURS][4];
@@ -83,8 +83,7 @@ static int layout(const struct camera_params *p, size_t n, uint32_t *cols,
 }
 
 struct camera_rig *camera_rig_create(const struct camera_params *p,
-				     size_t robot_count, char *err,
-				     size_t len)
+				     size_t robot_count, char *err, size_t len)
 {
 	struct camera_rig *rig;
 	uint8_t bg[3];
@@ -101,14 +100,16 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 	rig->p = *p;
 	rig->robot_count = robot_count;
 	if (layout(p, robot_count, &rig->cols, &rig->rows) != 0) {
-		snprintf(err, len, "camera: %zu cameras of %ux%u do not fit "
-			 "one framebuffer", robot_count,
-			 (unsigned)p->width_px, (unsigned)p->band_rows);
+		snprintf(err, len,
+			 "camera: %zu cameras of %ux%u do not fit "
+			 "one framebuffer",
+			 robot_count, (unsigned)p->width_px,
+			 (unsigned)p->band_rows);
 		goto fail;
 	}
 	rig->fb_width = rig->cols * p->width_px;
-	rig->pixels = malloc((size_t)rig->fb_width * rig->rows *
-			     p->band_rows * 4);
+	rig->pixels = malloc(
+		(size_t)rig->fb_width * rig->rows * p->band_rows * 4);
 	rig->slot_robot = calloc(robot_count, sizeof(*rig->slot_robot));
 	if (!rig->pixels || !rig->slot_robot)
 		goto out_of_memory;
@@ -117,8 +118,8 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 		rig->rgba[c][3] = 255;
 	}
 	camera_background_rgb(bg);
-	rig->gl = camera_gl_create(rig->fb_width, rig->rows * p->band_rows,
-				   bg, err, len);
+	rig->gl = camera_gl_create(rig->fb_width, rig->rows * p->band_rows, bg,
+				   err, len);
 	if (rig->gl == NULL)
 		goto fail;
 	return rig;
@@ -294,8 +295,8 @@ static void build_part(void *arg, unsigned k)
 	camera_vbuf_clear(&pt->vbuf);
 	pt->items = 0;
 	for (slot = pt->first; slot < pt->end; slot++)
-		pt->items += make_camera(rig, job->scene,
-					 rig->slot_robot[slot], slot, pt);
+		pt->items += make_camera(rig, job->scene, rig->slot_robot[slot],
+					 slot, pt);
 }
 
 /* Part k's strips, each reduced to its camera's line. */
@@ -312,10 +313,10 @@ static void reduce_part(void *arg, unsigned k)
 		size_t x0 = (size_t)(s % rig->cols) * p->width_px;
 		size_t y0 = (size_t)(s / rig->cols) * p->band_rows;
 
-		camera_band_reduce(rig->pixels +
-				   (y0 * rig->fb_width + x0) * 4,
+		camera_band_reduce(rig->pixels + (y0 * rig->fb_width + x0) * 4,
 				   rig->fb_width, p->width_px, p->band_rows,
-				   job->lines + rig->slot_robot[s] * line_bytes);
+				   job->lines +
+					   rig->slot_robot[s] * line_bytes);
 	}
 }
 
@@ -361,8 +362,8 @@ static int gather_parts(struct camera_rig *rig, unsigned parts)
 }
 
 int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
-			    const uint8_t *want, uint8_t *lines,
-			    unsigned parts, camera_runner *run, void *ctx)
+			    const uint8_t *want, uint8_t *lines, unsigned parts,
+			    camera_runner *run, void *ctx)
 {
 	const struct camera_params *p;
 	const struct camera_vbuf *tris;
@@ -374,15 +375,14 @@ int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
 	if (rig == NULL || scene == NULL || lines == NULL ||
 	    scene->robot_count > rig->robot_count ||
 	    (scene->robot_count > 0 && scene->robots == NULL) ||
-	    (scene->box_count > 0 && scene->boxes == NULL) ||
-	    parts == 0 || parts > CAMERA_MAX_PARTS)
+	    (scene->box_count > 0 && scene->boxes == NULL) || parts == 0 ||
+	    parts > CAMERA_MAX_PARTS)
 		return -1;
 	p = &rig->p;
 	memset(&rig->stats, 0, sizeof(rig->stats));
 	if (sync_static(rig, scene) != 0 || make_parts(rig, parts) != 0)
 		return -1;
-	camera_grid_place_robots(&rig->grid, scene->robots,
-				 scene->robot_count);
+	camera_grid_place_robots(&rig->grid, scene->robots, scene->robot_count);
 	for (i = 0; i < scene->robot_count; i++) {
 		if (want != NULL && !want[i])
 			continue;
@@ -392,7 +392,8 @@ int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
 		return 0;
 	for (k = 0; k < parts; k++) {
 		rig->parts[k].first = (uint32_t)((uint64_t)slots * k / parts);
-		rig->parts[k].end = (uint32_t)((uint64_t)slots * (k + 1) / parts);
+		rig->parts[k].end =
+			(uint32_t)((uint64_t)slots * (k + 1) / parts);
 	}
 	job.rig = rig;
 	job.scene = scene;
@@ -429,8 +430,7 @@ int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
 int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
 		      const uint8_t *want, uint8_t *lines)
 {
-	return camera_rig_render_parts(rig, scene, want, lines, 1, NULL,
-				       NULL);
+	return camera_rig_render_parts(rig, scene, want, lines, 1, NULL, NULL);
 }
 
 void camera_rig_stats(const struct camera_rig *rig,

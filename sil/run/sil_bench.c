@@ -32,8 +32,8 @@ static const double enki_us[SIZE_COUNT] = { 328, 602, 1483, 4429, 0 };
 
 /* Figures read from another sil_bench's output (--baseline). */
 struct baseline {
-	double exp_rtf[2];            /* exp2, exp3; 0: none */
-	double arena_us[SIZE_COUNT];  /* 0: none */
+	double exp_rtf[2];           /* exp2, exp3; 0: none */
+	double arena_us[SIZE_COUNT]; /* 0: none */
 };
 
 static unsigned bench_threads = 1;
@@ -89,8 +89,8 @@ static int read_baseline(const char *path, struct baseline *b)
 				b->exp_rtf[1] = rtf;
 			continue;
 		}
-		if (sscanf(line, " %zu %lf %lf %lf", &robots, &a, &wall,
-			   &us) != 4)
+		if (sscanf(line, " %zu %lf %lf %lf", &robots, &a, &wall, &us) !=
+		    4)
 			continue;
 		for (k = 0; k < SIZE_COUNT; k++)
 			if (sizes[k] == robots)
@@ -111,8 +111,10 @@ static void print_phases(const struct sim_summary *s)
 	for (p = 0; p < SIM_PHASE_COUNT; p++)
 		printf(" %s %.0f%%", sim_phase_names[p],
 		       total > 0.0 ? 100.0 * s->phase_wall_s[p] / total : 0.0);
-	printf(" (other %.0f%%)\n", s->wall_time_s > 0.0 ?
-	       100.0 * (s->wall_time_s - total) / s->wall_time_s : 0.0);
+	printf(" (other %.0f%%)\n",
+	       s->wall_time_s > 0.0 ?
+		       100.0 * (s->wall_time_s - total) / s->wall_time_s :
+		       0.0);
 }
 
 /* One run of span simulated seconds; *setup_s is sim_create()'s wall. */
@@ -161,8 +163,8 @@ static int bench_file(const char *name, double span, double baseline_rtf)
 	rc = run(sc, span, &sum, &setup);
 	if (rc == 0) {
 		printf("%-5s %4zu robots  %7.1f sim s in %7.2f wall s  "
-		       "%8.1fx real time  (set-up %.3f s)", name,
-		       sc->robots.count, sum.sim_time_s, sum.wall_time_s,
+		       "%8.1fx real time  (set-up %.3f s)",
+		       name, sc->robots.count, sum.sim_time_s, sum.wall_time_s,
 		       sum.real_time_factor, setup);
 		if (baseline_rtf > 0.0)
 			printf("  %.2fx the baseline's %.1fx",
@@ -229,9 +231,11 @@ int main(int argc, char **argv)
 			return 0;
 		} else if (a + 1 < argc && strcmp(argv[a], "--span") == 0) {
 			span = atof(argv[++a]);
-		} else if (a + 1 < argc && strcmp(argv[a], "--scale-span") == 0) {
+		} else if (a + 1 < argc &&
+			   strcmp(argv[a], "--scale-span") == 0) {
 			scale_span = atof(argv[++a]);
-		} else if (a + 1 < argc && strcmp(argv[a], "--max-robots") == 0) {
+		} else if (a + 1 < argc &&
+			   strcmp(argv[a], "--max-robots") == 0) {
 			max_robots = (size_t)atol(argv[++a]);
 		} else if (a + 1 < argc && strcmp(argv[a], "--threads") == 0) {
 			bench_threads = (unsigned)atoi(argv[++a]);
@@ -246,7 +250,7 @@ int main(int argc, char **argv)
 	if (!(span > 0.0) || !(scale_span > 0.0) || bench_threads < 1 ||
 	    bench_threads > 256) {
 		fprintf(stderr, "sil_bench: spans must be positive, threads "
-			"1..256\n");
+				"1..256\n");
 		return 2;
 	}
 	memset(&bl, 0, sizeof(bl));
@@ -276,7 +280,8 @@ int main(int argc, char **argv)
 			failed = 1;
 			continue;
 		}
-		cost = 1e6 * sum.wall_time_s / ((double)sizes[i] * sum.sim_time_s);
+		cost = 1e6 * sum.wall_time_s /
+		       ((double)sizes[i] * sum.sim_time_s);
 		if (i == 0)
 			base = cost;
 		printf("%6zu   %9.1f   %6.2f   %14.1f   %5.2f   %8.3f",
@@ -284,7 +289,8 @@ int main(int argc, char **argv)
 		       sum.wall_time_s, cost, base > 0.0 ? cost / base : 0.0,
 		       setup);
 		if (enki_us[i] > 0.0)
-			printf("   %7.0f   %9.2f", enki_us[i], enki_us[i] / cost);
+			printf("   %7.0f   %9.2f", enki_us[i],
+			       enki_us[i] / cost);
 		else
 			printf("   %7s   %9s", "-", "-");
 		if (baseline_path != NULL && bl.arena_us[i] > 0.0)

@@ -19,9 +19,8 @@ static const double ir_angle_deg[HAL_IR_COUNT] = {
 static const double curve_m[] = {
 	0.0, 0.018, 0.036, 0.0675, 0.1035, 0.153, 0.45
 };
-static const double curve_counts[] = {
-	3983.0, 2645.0, 841.0, 193.0, 60.0, 23.0, WORLD_IR_AMBIENT
-};
+static const double curve_counts[] = { 3983.0, 2645.0, 841.0,           193.0,
+				       60.0,   23.0,   WORLD_IR_AMBIENT };
 
 #define CURVE_POINTS (sizeof(curve_m) / sizeof(curve_m[0]))
 
@@ -69,9 +68,8 @@ static uint16_t to_counts(double counts)
 	return (uint16_t)lround(counts);
 }
 
-void world_ir_cast(struct world *w, const struct world_rays *rays,
-		   size_t robot, struct world_rng *rng,
-		   uint16_t out[HAL_IR_COUNT])
+void world_ir_cast(struct world *w, const struct world_rays *rays, size_t robot,
+		   struct world_rng *rng, uint16_t out[HAL_IR_COUNT])
 {
 	double noise = w->sc->sensors.ir_noise;
 	unsigned i;

@@ -96,15 +96,14 @@ static double cast(const struct world_rays *rays, const double o[3],
 		const struct world_near *n = &rays->near[i];
 		dContactGeom hit;
 
-		if (n->aabb[0] > x1 || n->aabb[1] < x0 ||
-		    n->aabb[2] > y1 || n->aabb[3] < y0 ||
-		    n->aabb[4] > o[2] || n->aabb[5] < o[2] ||
+		if (n->aabb[0] > x1 || n->aabb[1] < x0 || n->aabb[2] > y1 ||
+		    n->aabb[3] < y0 || n->aabb[4] > o[2] || n->aabb[5] < o[2] ||
 		    misses_footprint(n, o, dir, length))
 			continue;
 		if (!placed) {
 			dGeomRaySetLength(rays->ray, length);
-			dGeomRaySet(rays->ray, o[0], o[1], o[2], dir[0],
-				    dir[1], 0.0);
+			dGeomRaySet(rays->ray, o[0], o[1], o[2], dir[0], dir[1],
+				    0.0);
 			placed = 1;
 		}
 		if (dCollide(rays->ray, n->geom, 1, &hit, sizeof(hit)) == 1 &&
@@ -115,9 +114,8 @@ static double cast(const struct world_rays *rays, const double o[3],
 }
 
 void world_sensor_fan(const struct world_rays *rays,
-		      const struct world_robot *r,
-		      const struct world_fan *fan, double z, double range,
-		      double d[3])
+		      const struct world_robot *r, const struct world_fan *fan,
+		      double z, double range, double d[3])
 {
 	const dReal *p = dBodyGetPosition(r->body);
 	const dReal *rot = dBodyGetRotation(r->body);

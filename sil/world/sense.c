@@ -37,7 +37,7 @@ struct world_sensing {
 
 	double x0, y0, cell;
 	uint32_t nx, ny;
-	uint32_t *cell_start;  /* nx * ny + 1: CSR of robots by cell */
+	uint32_t *cell_start; /* nx * ny + 1: CSR of robots by cell */
 	uint32_t *cell_robots;
 	uint32_t *robot_cell;
 	struct world_near *robot_box; /* per robot: its geom and box */
@@ -119,8 +119,8 @@ struct world_sensing *world_sensing_create(struct world *w,
 	s->robot_cell = calloc(robots, sizeof(*s->robot_cell));
 	s->robot_box = calloc(robots, sizeof(*s->robot_box));
 	s->fixed_box = calloc(s->fixed_count, sizeof(*s->fixed_box));
-	if (!s->threads || !s->cell_robots || !s->robot_cell ||
-	    !s->robot_box || !s->fixed_box || make_grid(s))
+	if (!s->threads || !s->cell_robots || !s->robot_cell || !s->robot_box ||
+	    !s->fixed_box || make_grid(s))
 		goto fail;
 	for (t = 0; t < thread_count; t++) {
 		struct sense_thread *th = &s->threads[t];
@@ -199,7 +199,8 @@ void world_sensing_update(struct world_sensing *s)
 		s->half_x = fmax(s->half_x, 0.5 * (n->aabb[1] - n->aabb[0]));
 		s->half_y = fmax(s->half_y, 0.5 * (n->aabb[3] - n->aabb[2]));
 		c = (size_t)cell_of(0.5 * (n->aabb[2] + n->aabb[3]), s->y0,
-				    s->cell, s->ny) * s->nx +
+				    s->cell, s->ny) *
+			    s->nx +
 		    cell_of(0.5 * (n->aabb[0] + n->aabb[1]), s->x0, s->cell,
 			    s->nx);
 		s->robot_cell[i] = (uint32_t)c;
@@ -258,9 +259,8 @@ static size_t gather(const struct world_sensing *s, size_t robot,
 	return n;
 }
 
-void world_sensing_read(struct world_sensing *s, unsigned thread,
-			size_t robot, struct world_rng *rng,
-			uint16_t ir[HAL_IR_COUNT],
+void world_sensing_read(struct world_sensing *s, unsigned thread, size_t robot,
+			struct world_rng *rng, uint16_t ir[HAL_IR_COUNT],
 			int16_t sonar_cm[HAL_SONAR_COUNT])
 {
 	struct sense_thread *th;

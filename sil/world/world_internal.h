@@ -24,8 +24,8 @@ enum world_category {
 	WORLD_CAT_RAY = 1u << 5
 };
 
-#define WORLD_CAT_SOLID (WORLD_CAT_STATIC | WORLD_CAT_HOME | \
-			 WORLD_CAT_OBJECT | WORLD_CAT_ROBOT)
+#define WORLD_CAT_SOLID \
+	(WORLD_CAT_STATIC | WORLD_CAT_HOME | WORLD_CAT_OBJECT | WORLD_CAT_ROBOT)
 
 /* One Khepera III: a planar cylinder driven by force-limited motors. */
 struct world_robot {
@@ -79,7 +79,7 @@ struct world {
 	double time_s;
 
 	dGeomID floor;
-	dGeomID *solids; /* boundary walls, then walls, then blocks */
+	dGeomID *solids;         /* boundary walls, then walls, then blocks */
 	struct scene_box *boxes; /* the same, for the scene */
 	size_t solid_count;
 	dGeomID home;
@@ -134,9 +134,8 @@ void world_gather_near(struct world *w, const struct world_robot *r,
  * reach (any more only cost time: the nearest hit is a minimum).
  */
 void world_sensor_fan(const struct world_rays *rays,
-		      const struct world_robot *r,
-		      const struct world_fan *fan, double z, double range,
-		      double d[3]);
+		      const struct world_robot *r, const struct world_fan *fan,
+		      double z, double range, double d[3]);
 
 /* ---- ir.c / sonar.c -------------------------------------------------- */
 
@@ -151,9 +150,8 @@ void world_sonar_init(struct world *w);
 
 /* Robot's IR counts and sonar ranges (world_read_ir(), world_read_sonar())
  * cast against rays, which satisfy world_sensor_fan() for that ring. */
-void world_ir_cast(struct world *w, const struct world_rays *rays,
-		   size_t robot, struct world_rng *rng,
-		   uint16_t out[HAL_IR_COUNT]);
+void world_ir_cast(struct world *w, const struct world_rays *rays, size_t robot,
+		   struct world_rng *rng, uint16_t out[HAL_IR_COUNT]);
 void world_sonar_cast(struct world *w, const struct world_rays *rays,
 		      size_t robot, struct world_rng *rng,
 		      int16_t out_cm[HAL_SONAR_COUNT]);

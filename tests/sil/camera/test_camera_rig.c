@@ -283,19 +283,21 @@ static void parts_give_the_same_lines(void **state)
 	for (parts = 1; parts <= 7; parts++) {
 		/* both zero where a camera was skipped */
 		memset(split, 0, sizeof(split));
-		assert_int_equal(camera_rig_render_parts(rig, &t.s, want,
-							 split, parts,
-							 run_backwards,
-							 &calls), 0);
+		assert_int_equal(camera_rig_render_parts(rig, &t.s, want, split,
+							 parts, run_backwards,
+							 &calls),
+				 0);
 		assert_memory_equal(one, split, sizeof(one));
 	}
 	/* parts 2..7 went through the runner, twice each (geometry, band) */
 	assert_int_equal(calls, 2 * (2 + 3 + 4 + 5 + 6 + 7));
 	assert_int_equal(camera_rig_render_parts(rig, &t.s, want, split, 0,
-						 NULL, NULL), -1);
+						 NULL, NULL),
+			 -1);
 	assert_int_equal(camera_rig_render_parts(rig, &t.s, want, split,
 						 CAMERA_MAX_PARTS + 1, NULL,
-						 NULL), -1);
+						 NULL),
+			 -1);
 	camera_rig_destroy(rig);
 }
 

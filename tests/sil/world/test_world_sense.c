@@ -68,8 +68,8 @@ static void test_crowd_matches_ode_queries(void **state)
 	int round, echoes = 0;
 
 	(void)state;
-	wts_add_wall(sc, 2.0, 2.0, 5.0, 4.5);  /* rotated */
-	wts_add_wall(sc, 6.0, 1.0, 6.0, 5.0);  /* upright */
+	wts_add_wall(sc, 2.0, 2.0, 5.0, 4.5); /* rotated */
+	wts_add_wall(sc, 6.0, 1.0, 6.0, 5.0); /* upright */
 	wts_add_wall(sc, 7.0, 6.0, 8.5, 6.2);
 	w = make_world(sc);
 	s = world_sensing_create(w, THREADS);
@@ -85,7 +85,7 @@ static void test_crowd_matches_ode_queries(void **state)
 			struct world_pose p = {
 				0.1 + (span - 0.2) * world_rng_uniform(&place),
 				0.1 + (fmin(span, 7.0) - 0.2) *
-					world_rng_uniform(&place),
+						world_rng_uniform(&place),
 				6.2 * world_rng_uniform(&place) - 3.1
 			};
 
