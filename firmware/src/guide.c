@@ -145,12 +145,15 @@ static uint8_t pick_event(const struct guide_ctx *ctx,
 	case GUIDE_EXPLORE_FOR_GOAL:
 		/* A goal first seen this close means the trail already
 		 * reaches here: one more guide would only crowd it. */
-		if (goal_within_spacing(p, pc))
+		if (p->join_when_goal_near && goal_within_spacing(p, pc))
 			return GUIDE_EV_GOAL_NEAR;
 		if (pc->goal.visible)
 			return GUIDE_EV_GOAL_SEEN;
-		return in_state > p->explore_goal_timeout_s ? GUIDE_EV_TIMEOUT :
-							      NO_EVENT;
+		/* 0: never give up (the thesis). */
+		if (p->explore_goal_timeout_s > 0.0f &&
+		    in_state > p->explore_goal_timeout_s)
+			return GUIDE_EV_TIMEOUT;
+		return NO_EVENT;
 	case GUIDE_APPROACH_GOAL:
 		if (pc->goal.visible && pc->robot_in_line_of_sight)
 			return GUIDE_EV_ROBOT_IN_SIGHT;

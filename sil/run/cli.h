@@ -8,6 +8,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Most --set options one command line may give. */
+#define CLI_MAX_SETS 128
+
 struct cli {
 	const char *scenario_path;
 	int has_seed;
@@ -21,6 +24,10 @@ struct cli {
 	unsigned threads; /* 0: one */
 	int quiet;
 	int help;
+	int print_params;   /* --print-params: print them, run nothing */
+	const char *preset; /* --preset NAME, NULL: the scenario's */
+	size_t set_count;   /* --set NAME=VALUE, in order */
+	const char *sets[CLI_MAX_SETS];
 };
 
 /* --threads allows 1..this. */
