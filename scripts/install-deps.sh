@@ -4,9 +4,10 @@
 set -eu
 
 packages="cmake make gcc pkg-config libode-dev libyaml-dev liblcm-dev liblcm-bin
-libglib2.0-dev libcmocka-dev libosmesa6-dev libpng-dev
+libglib2.0-dev libcmocka-dev libosmesa6-dev libpng-dev libcairo2-dev libgif-dev
+fonts-dejavu-core
 gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user-static clang-format-14 cppcheck
-python3 python3-yaml python3-numpy python3-matplotlib slurm-wlm munge"
+python3 python3-yaml python3-numpy python3-matplotlib slurm-wlm munge chromium"
 
 missing=""
 for p in $packages; do

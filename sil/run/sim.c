@@ -15,8 +15,10 @@
 #include "bus/sensor_bus.h"
 #include "camera/camera.h"
 #include "fw.h"
+#include "report/animation.h"
 #include "report/report.h"
 #include "run/progress.h"
+#include "run/replay_watch.h"
 #include "sim.h"
 #include "world/world.h"
 
@@ -67,6 +69,8 @@ struct sim {
 	size_t guide_count, guide_capacity;
 	double last_guide_s;
 	struct report_traj *traj;
+	struct replay_watch *watch;   /* states for replay.html, with out_dir */
+	struct report_animation *gif; /* run.gif, with snapshots */
 	uint32_t image_sequence;
 	double phase_wall_s[SIM_PHASE_COUNT];
 };
@@ -270,6 +274,8 @@ void sim_destroy(struct sim *s)
 	free(s->sonar);
 	free(s->cmd);
 	report_traj_destroy(s->traj);
+	replay_watch_destroy(s->watch);
+	report_animation_discard(s->gif);
 	sensor_bus_destroy(s->bus);
 	camera_rig_destroy(s->rig);
 	world_destroy(s->world);
@@ -313,11 +319,21 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	if (!s->fw || !s->noise || !s->lines || !s->was_guide || !s->traj ||
 	    !s->ir || !s->sonar || !s->cmd)
 		goto out_of_memory;
+	if (s->opt.out_dir != NULL) {
+		s->watch = replay_watch_create(s->robots, SIM_FIRMWARE_TICK_S);
+		if (s->watch == NULL)
+			goto out_of_memory;
+	}
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
 	if (s->opt.out_dir != NULL &&
 	    report_make_dir(s->opt.out_dir, err, len) != 0)
 		goto fail;
+	if (s->opt.out_dir != NULL && s->opt.snapshot_every_s > 0.0) {
+		s->gif = report_animation_open(s->opt.out_dir, err, len);
+		if (s->gif == NULL)
+			goto fail;
+	}
 	s->world = world_create(sc, err, len);
 	if (s->world == NULL)
 		goto fail;
@@ -510,6 +526,24 @@ size_t sim_firmware_params(const struct fw_params *fp, struct report_param *out,
 	return fw_param_count;
 }
 
+/* DIR/replay.html: the run to watch in a browser. */
+static int write_replay(struct sim *s, const struct sim_summary *sum, char *err,
+			size_t len)
+{
+	struct report_replay_info info;
+
+	info.scenario = s->sc->name;
+	info.seed = s->sc->sim.seed;
+	info.outcome = sum->outcome == SIM_REACHED_HOME ? "success" :
+		       sum->outcome == SIM_INTERRUPTED  ? "interrupted" :
+							  "time limit";
+	info.sim_time_s = sum->sim_time_s;
+	info.time_to_home_s = sum->time_to_home_s;
+	return report_replay_write(s->opt.out_dir, world_scene(s->world),
+				   s->traj, replay_watch_history(s->watch),
+				   &info, err, len);
+}
+
 /* Everything --out asks for, written whole. */
 static int write_outputs(struct sim *s, const struct sim_summary *sum,
 			 char *err, size_t len)
@@ -561,6 +595,13 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		goto out;
 	if (report_traj_write(s->traj, s->opt.out_dir, err, len) != 0)
 		goto out;
+	if (write_replay(s, sum, err, len) != 0)
+		goto out;
+	rc = report_animation_commit(s->gif, err, len);
+	s->gif = NULL; /* committed or freed either way */
+	if (rc != 0)
+		goto out;
+	rc = -1;
 	if (s->opt.snapshot_every_s > 0.0 &&
 	    report_overview_write(s->opt.out_dir, world_scene(s->world),
 				  s->traj, s->guide_at, s->guide_count, err,
@@ -633,8 +674,14 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 			run_job(s, firmware_part, s);
 			apply_commands(s);
 			charge(s, SIM_PHASE_FIRMWARE, &mark);
-			if (track_guides(s, t) != 0) {
-				snprintf(err, len, "out of memory for guides");
+			if (track_guides(s, t) != 0 ||
+			    (s->watch != NULL &&
+			     replay_watch_tick(s->watch,
+					       (uint32_t)(k / fw_every), s->fw,
+					       s->world) != 0)) {
+				snprintf(err, len,
+					 "out of memory for guides "
+					 "or states");
 				out->outcome = SIM_FAILED;
 				break;
 			}
@@ -647,8 +694,11 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		}
 		if (snap_every > 0 && s->opt.out_dir != NULL &&
 		    k % snap_every == 0 &&
-		    report_snapshot_write(s->opt.out_dir, world_scene(s->world),
-					  err, len) != 0) {
+		    (report_snapshot_write(s->opt.out_dir,
+					   world_scene(s->world), err, len) !=
+			     0 ||
+		     report_animation_add(s->gif, world_scene(s->world), err,
+					  len) != 0)) {
 			out->outcome = SIM_FAILED;
 			break;
 		}

@@ -161,6 +161,17 @@ def markdown(doc, table, rows, figures):
                        % (r["run"], "exit status %s" % r["exit_code"]
                           if r["exit_code"] is not None
                           else "sil_run did not start", r["log"]))
+    unsuccessful = [r for r in rows
+                    if r["state"] == "done" and not r["success"]]
+    if unsuccessful:
+        out += ["", "## Runs that did not reach Home", "",
+                "Each links its replay: open it in a browser to watch the "
+                "run (docs/replay.md).", ""]
+        for r in unsuccessful:
+            out.append("- [`%s`](runs/%s/replay.html): stopped at %s s"
+                       % (r["run"], r["run"], _num(r["sim_time_s"])))
+    if rows:
+        out += ["", "Every run's replay is `runs/<run>/replay.html`."]
     if missing:
         out += ["", "%d runs are not done yet (missing or interrupted): "
                 "`sil_campaign run` again resumes them." % len(missing)]

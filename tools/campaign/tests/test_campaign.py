@@ -103,6 +103,9 @@ class CampaignTest(unittest.TestCase):
             md = f.read()
         self.assertIn("| exp | 2 | ours | 3 | 1 | 33 % (6–79 %) | 100.0 |",
                       md)
+        # Seed 2 never reaches Home: its replay is one click away.
+        self.assertIn("- [`exp-r2-ours-s2`](runs/exp-r2-ours-s2/replay.html)"
+                      ": stopped at 250.0 s", md)
         p = self.sil_campaign("status", out)
         self.assertIn("done        12 (4 successes)", p.stdout)
 
