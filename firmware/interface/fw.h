@@ -20,7 +20,8 @@
 
 enum fw_status {
 	FW_OK = 0,
-	FW_SENSOR_FAULT = -1 /* a HAL read failed: the wheels were stopped */
+	FW_SENSOR_FAULT = -1, /* a HAL read failed: the wheels were stopped */
+	FW_ARG_ERROR = -2     /* fw or hal was NULL: nothing was done */
 };
 
 struct fw {
@@ -39,7 +40,7 @@ struct fw {
  * Reset *fw to the start of a mission with the given parameters (NULL for
  * fw_params_default()) and random seed (each robot should get its own).
  * Reads the time from hal and sets the shell green. Returns FW_OK, or
- * FW_SENSOR_FAULT if fw or hal is NULL.
+ * FW_ARG_ERROR (and touches nothing) if fw or hal is NULL.
  */
 enum fw_status fw_init(struct fw *fw, const struct fw_params *params,
 		       uint32_t seed, hal_t *hal);
@@ -49,7 +50,7 @@ enum fw_status fw_init(struct fw *fw, const struct fw_params *params,
  * wheels and the shell. If any read fails the wheels are set to zero, the
  * state machines do not advance and FW_SENSOR_FAULT is returned; the next
  * good step carries on. A non-finite or backwards time counts as no time
- * passing.
+ * passing. A NULL fw or hal is FW_ARG_ERROR: nothing is read or set.
  */
 enum fw_status fw_step(struct fw *fw, hal_t *hal);
 

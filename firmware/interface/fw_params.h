@@ -91,6 +91,8 @@ void fw_rng_seed(struct fw_rng *rng, uint32_t seed);
 uint32_t fw_rng_next(struct fw_rng *rng);
 /* Uniform in [lo, hi). */
 float fw_rng_range(struct fw_rng *rng, float lo, float hi);
+/* +1 or -1 with equal chance, from one draw: the coin for a turn's side. */
+int8_t fw_rng_sign(struct fw_rng *rng);
 
 /* What one step asks of the robot. */
 struct fw_command {

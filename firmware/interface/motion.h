@@ -56,6 +56,13 @@ void motion_walk_reset(struct walk_ctx *walk, struct fw_rng *rng,
 void motion_wall_follow(struct walk_ctx *walk, const struct fw_params *p,
 			const struct percept *pc, struct fw_command *cmd);
 
+/*
+ * Approaching the object, avoid obstacles only while it covers less than
+ * this share of the view (ours): up close the IR sees the object itself,
+ * and avoiding it would turn the robot away from what it approaches.
+ */
+#define MOTION_AVOID_BELOW_FRAC 0.3f
+
 /* Drive at speed while turning toward bearing_rad (left positive),
  * avoiding obstacles when avoid is non-zero. */
 void motion_steer(const struct fw_params *p, const struct percept *pc,

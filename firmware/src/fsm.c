@@ -32,6 +32,32 @@ int fsm_dispatch(const struct fsm_table *table, struct fsm_record *rec,
 	return FSM_NO_TRANSITION;
 }
 
+void fsm_step(const struct fsm_table *table, struct fsm_record *rec,
+	      void *ctx, const struct fsm_io *io)
+{
+	const struct fsm_state *s;
+	uint8_t event = FSM_NO_EVENT;
+
+	io->cmd->shell = HAL_SHELL_GREEN;
+	if (rec->state >= table->state_count) {
+		io->cmd->left_pwm = 0;
+		io->cmd->right_pwm = 0;
+		return;
+	}
+	s = &table->states[rec->state];
+	if (s->pick_event != NULL)
+		event = s->pick_event(ctx, io);
+	if (event != FSM_NO_EVENT &&
+	    fsm_dispatch(table, rec, event, io->pc->now_s) !=
+		    FSM_NO_TRANSITION) {
+		s = &table->states[rec->state];
+		if (s->on_entry != NULL)
+			s->on_entry(ctx, io);
+	}
+	if (s->act != NULL)
+		s->act(ctx, io);
+}
+
 double fsm_time_in_state(const struct fsm_record *rec, double now_s)
 {
 	double dt = now_s - rec->entered_s;
@@ -42,7 +68,7 @@ double fsm_time_in_state(const struct fsm_record *rec, double now_s)
 
 const char *fsm_state_name(const struct fsm_table *table, uint8_t state)
 {
-	return state < table->state_count ? table->state_names[state] : "?";
+	return state < table->state_count ? table->states[state].name : "?";
 }
 
 const char *fsm_event_name(const struct fsm_table *table, uint8_t event)

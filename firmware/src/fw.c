@@ -22,7 +22,7 @@ enum fw_status fw_init(struct fw *fw, const struct fw_params *params,
 	double now_s;
 
 	if (fw == NULL || hal == NULL)
-		return FW_SENSOR_FAULT;
+		return FW_ARG_ERROR;
 	memset(fw, 0, sizeof(*fw));
 	fw->params = params != NULL ? *params : fw_params_default();
 	fw_rng_seed(&fw->rng, seed);
@@ -103,7 +103,7 @@ enum fw_status fw_step(struct fw *fw, hal_t *hal)
 	double now_s;
 
 	if (fw == NULL || hal == NULL)
-		return FW_SENSOR_FAULT;
+		return FW_ARG_ERROR;
 	if (hal_ir_read(hal, ir) != HAL_OK ||
 	    hal_sonar_read(hal, sonar_cm) != HAL_OK ||
 	    hal_camera_read(hal, &frame) != HAL_OK) {

@@ -30,3 +30,8 @@ float fw_rng_range(struct fw_rng *rng, float lo, float hi)
 
 	return lo + (hi - lo) * u;
 }
+
+int8_t fw_rng_sign(struct fw_rng *rng)
+{
+	return (fw_rng_next(rng) & 1u) ? 1 : -1;
+}

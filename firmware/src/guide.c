@@ -1,29 +1,32 @@
 /*
  * guide.c - Guide Mode (guide.h), thesis Fig. 3.3.
  *
- * Same shape as obp.c: percept -> event -> table -> action.
+ * Same shape as obp.c: percept -> event -> table -> action, one row of
+ * guide_states per state, driven by fsm_step().
  */
 #include <math.h>
 
 #include "guide.h"
 
-static const char *const guide_state_names[] = {
-	"guide/explore-for-object",
-	"guide/approach-object",
-	"guide/check-home-object",
-	"guide/explore-for-goal",
-	"guide/approach-goal",
-	"guide/light-and-turn",
-	"guide/follow-object",
-	"guide/done",
-};
+/* An explorer leaving the object (or an abandoned goal) first turns this
+ * share of a full turn on the spot, to put it behind (ours: half). */
+#define LEAVE_TURN_SHARE 0.5
 
 static const char *const guide_event_names[] = {
-	"object-seen", "object-lost", "object-reached", "goal-seen",
-	"goal-near", "no-goal", "goal-lost", "robot-in-sight", "placed",
-	"object-arrived", "timeout",
+	[GUIDE_EV_OBJECT_SEEN] = "object-seen",
+	[GUIDE_EV_OBJECT_LOST] = "object-lost",
+	[GUIDE_EV_OBJECT_REACHED] = "object-reached",
+	[GUIDE_EV_GOAL_SEEN] = "goal-seen",
+	[GUIDE_EV_GOAL_NEAR] = "goal-near",
+	[GUIDE_EV_NO_GOAL] = "no-goal",
+	[GUIDE_EV_GOAL_LOST] = "goal-lost",
+	[GUIDE_EV_ROBOT_IN_SIGHT] = "robot-in-sight",
+	[GUIDE_EV_PLACED] = "placed",
+	[GUIDE_EV_OBJECT_ARRIVED] = "object-arrived",
+	[GUIDE_EV_TIMEOUT] = "timeout",
 };
 
+/* docs/firmware.md, "Guide Mode": one line per row there. */
 static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_EXPLORE_FOR_OBJECT, GUIDE_EV_OBJECT_SEEN, GUIDE_APPROACH_OBJECT },
 	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_EXPLORE_FOR_OBJECT },
@@ -42,57 +45,64 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE },
 };
 
-FSM_STATIC_CHECK(guide_states_named,
-		 FSM_COUNT_OF(guide_state_names) == GUIDE_STATE_COUNT);
-FSM_STATIC_CHECK(guide_events_named,
-		 FSM_COUNT_OF(guide_event_names) == GUIDE_EVENT_COUNT);
-FSM_STATIC_CHECK(guide_transitions_counted,
-		 FSM_COUNT_OF(guide_transitions) == GUIDE_TRANSITION_COUNT);
-
-const struct fsm_table guide_table = {
-	"guide",
-	guide_transitions, GUIDE_TRANSITION_COUNT,
-	guide_state_names, GUIDE_STATE_COUNT,
-	guide_event_names, GUIDE_EVENT_COUNT,
-};
-
-#define NO_EVENT 0xff
-
-static void enter_state(struct guide_ctx *ctx, struct fw_rng *rng,
-			const struct fw_params *p, double now_s)
+static int object_lost(const struct guide_ctx *ctx, const struct fsm_io *io)
 {
-	switch (ctx->rec.state) {
-	case GUIDE_EXPLORE_FOR_OBJECT:
-	case GUIDE_EXPLORE_FOR_GOAL:
-		motion_walk_reset(&ctx->walk, rng, p, now_s);
-		/* Leave the object (or the abandoned goal) behind first. */
-		ctx->walk.turn_dir = (fw_rng_next(rng) & 1u) ? 1 : -1;
-		ctx->walk.phase_end_s = now_s + 0.5 * p->scan_duration_s;
-		ctx->walk.wall_side = 0;
-		if (ctx->rec.state == GUIDE_EXPLORE_FOR_GOAL &&
-		    fw_rng_range(rng, 0.0f, 1.0f) < p->follow_share)
-			ctx->walk.wall_side = (fw_rng_next(rng) & 1u) ? 1 : -1;
-		break;
-	case GUIDE_APPROACH_GOAL:
-		ctx->goal_seen_s = now_s;
-		break;
-	case GUIDE_LIGHT_AND_TURN:
-		ctx->turn_dir = (fw_rng_next(rng) & 1u) ? 1 : -1;
-		break;
-	default:
-		break;
-	}
+	return io->pc->now_s - ctx->object_seen_s > io->p->target_lost_s;
 }
 
-void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
-		 const struct fw_params *p, double now_s)
+static double in_state(const struct guide_ctx *ctx, const struct fsm_io *io)
 {
-	fsm_reset(&ctx->rec, GUIDE_EXPLORE_FOR_OBJECT, now_s);
-	ctx->object_seen_s = now_s;
-	ctx->goal_seen_s = now_s;
-	ctx->object_bearing = 0.0f;
-	ctx->turn_dir = 1;
-	motion_walk_reset(&ctx->walk, rng, p, now_s);
+	return fsm_time_in_state(&ctx->rec, io->pc->now_s);
+}
+
+static uint8_t object_seen_event(const void *c, const struct fsm_io *io)
+{
+	(void)c;
+	return io->pc->object.visible ? GUIDE_EV_OBJECT_SEEN : FSM_NO_EVENT;
+}
+
+static void turn_act(void *c, const struct fsm_io *io)
+{
+	(void)c;
+	motion_turn(1, io->p->turn_pwm, io->cmd);
+}
+
+static void stop_act(void *c, const struct fsm_io *io)
+{
+	(void)c;
+	motion_stop(io->cmd);
+}
+
+/* ---- Explore for Object / for Home or a guide ----------------------- */
+
+static void explore_entry(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+	double now_s = io->pc->now_s;
+
+	motion_walk_reset(&ctx->walk, io->rng, io->p, now_s);
+	/* Leave the object (or the abandoned goal) behind first. */
+	ctx->walk.turn_dir = fw_rng_sign(io->rng);
+	ctx->walk.phase_end_s = now_s + LEAVE_TURN_SHARE *
+						io->p->scan_duration_s;
+	ctx->walk.wall_side = 0;
+}
+
+static void explore_object_act(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+
+	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
+}
+
+/* Some explorers walking back from the object follow a wall. */
+static void explore_goal_entry(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+
+	explore_entry(ctx, io);
+	if (fw_rng_range(io->rng, 0.0f, 1.0f) < io->p->follow_share)
+		ctx->walk.wall_side = fw_rng_sign(io->rng);
 }
 
 /* The goal in view is within the spacing a guide keeps from it. */
@@ -103,6 +113,83 @@ static int goal_within_spacing(const struct fw_params *p,
 	       pc->goal.distance_m <= (pc->goal_is_home ?
 				       p->guide_spacing_home_m :
 				       p->guide_spacing_m);
+}
+
+static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
+{
+	/* A goal first seen this close means the trail already reaches
+	 * here: one more guide would only crowd it. */
+	if (goal_within_spacing(io->p, io->pc))
+		return GUIDE_EV_GOAL_NEAR;
+	if (io->pc->goal.visible)
+		return GUIDE_EV_GOAL_SEEN;
+	return in_state(c, io) > io->p->explore_goal_timeout_s ?
+		       GUIDE_EV_TIMEOUT : FSM_NO_EVENT;
+}
+
+static void explore_goal_act(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+
+	/* Some explorers walk back along a wall (after the half turn away
+	 * from the object), the others wander. */
+	if (ctx->walk.wall_side != 0 &&
+	    !(ctx->walk.turn_dir != 0 && io->pc->now_s < ctx->walk.phase_end_s)) {
+		ctx->walk.turn_dir = 0;
+		motion_wall_follow(&ctx->walk, io->p, io->pc, io->cmd);
+		return;
+	}
+	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
+}
+
+/* ---- Approach Object ------------------------------------------------ */
+
+static uint8_t approach_object_event(const void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+
+	if (io->pc->object_reached)
+		return GUIDE_EV_OBJECT_REACHED;
+	if (object_lost(ctx, io))
+		return GUIDE_EV_OBJECT_LOST;
+	return in_state(ctx, io) > io->p->approach_timeout_s ?
+		       GUIDE_EV_TIMEOUT : FSM_NO_EVENT;
+}
+
+static void approach_object_act(void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+	const struct percept *pc = io->pc;
+
+	if (!pc->object.visible) {
+		motion_turn(ctx->object_bearing >= 0.0f ? 1 : -1,
+			    io->p->turn_pwm, io->cmd);
+		return;
+	}
+	/* Unlike Push Mode's approach this one keeps its speed: an explorer
+	 * only needs to reach the object, and slowing it down too cost exp2
+	 * three of five runs (docs/firmware.md). */
+	motion_steer(io->p, pc, pc->object.bearing_rad, io->p->cruise_pwm,
+		     pc->object.width_frac < MOTION_AVOID_BELOW_FRAC, io->cmd);
+}
+
+/* ---- Check Home & Object: a full turn at the object ----------------- */
+
+static uint8_t check_event(const void *c, const struct fsm_io *io)
+{
+	if (io->pc->goal.visible)
+		return GUIDE_EV_GOAL_SEEN;
+	return in_state(c, io) >= io->p->scan_duration_s ? GUIDE_EV_NO_GOAL :
+							   FSM_NO_EVENT;
+}
+
+/* ---- Approach Home or a guide --------------------------------------- */
+
+static void approach_goal_entry(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+
+	ctx->goal_seen_s = io->pc->now_s;
 }
 
 /* Close enough to the goal to stand as the next guide. Bumping into
@@ -122,120 +209,147 @@ static int placed(const struct fw_params *p, const struct percept *pc)
 	return goal_within_spacing(p, pc);
 }
 
-static uint8_t pick_event(const struct guide_ctx *ctx,
-			  const struct fw_params *p, const struct percept *pc)
+static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 {
-	double in_state = fsm_time_in_state(&ctx->rec, pc->now_s);
-	int object_lost = pc->now_s - ctx->object_seen_s > p->target_lost_s;
+	const struct guide_ctx *ctx = c;
+	const struct percept *pc = io->pc;
 
-	switch (ctx->rec.state) {
-	case GUIDE_EXPLORE_FOR_OBJECT:
-		return pc->object.visible ? GUIDE_EV_OBJECT_SEEN : NO_EVENT;
-	case GUIDE_APPROACH_OBJECT:
-		if (pc->object_reached)
-			return GUIDE_EV_OBJECT_REACHED;
-		if (object_lost)
-			return GUIDE_EV_OBJECT_LOST;
-		return in_state > p->approach_timeout_s ? GUIDE_EV_TIMEOUT :
-							  NO_EVENT;
-	case GUIDE_CHECK_HOME_OBJECT:
-		if (pc->goal.visible)
-			return GUIDE_EV_GOAL_SEEN;
-		return in_state >= p->scan_duration_s ? GUIDE_EV_NO_GOAL :
-							NO_EVENT;
-	case GUIDE_EXPLORE_FOR_GOAL:
-		/* A goal first seen this close means the trail already
-		 * reaches here: one more guide would only crowd it. */
-		if (goal_within_spacing(p, pc))
-			return GUIDE_EV_GOAL_NEAR;
-		if (pc->goal.visible)
-			return GUIDE_EV_GOAL_SEEN;
-		return in_state > p->explore_goal_timeout_s ?
-			       GUIDE_EV_TIMEOUT : NO_EVENT;
-	case GUIDE_APPROACH_GOAL:
-		if (pc->goal.visible && pc->robot_in_line_of_sight)
-			return GUIDE_EV_ROBOT_IN_SIGHT;
-		if (pc->now_s - ctx->goal_seen_s > p->target_lost_s)
-			return GUIDE_EV_GOAL_LOST;
-		return placed(p, pc) ? GUIDE_EV_PLACED : NO_EVENT;
-	case GUIDE_LIGHT_AND_TURN:
-		return pc->object.visible ? GUIDE_EV_OBJECT_SEEN : NO_EVENT;
-	case GUIDE_FOLLOW_OBJECT:
-		if (pc->object.visible &&
-		    (pc->object.distance_m <= p->guide_join_m ||
-		     pc->object_reached))
-			return GUIDE_EV_OBJECT_ARRIVED;
-		return object_lost ? GUIDE_EV_OBJECT_LOST : NO_EVENT;
-	default:
-		return NO_EVENT;
-	}
+	if (pc->goal.visible && pc->robot_in_line_of_sight)
+		return GUIDE_EV_ROBOT_IN_SIGHT;
+	if (pc->now_s - ctx->goal_seen_s > io->p->target_lost_s)
+		return GUIDE_EV_GOAL_LOST;
+	return placed(io->p, pc) ? GUIDE_EV_PLACED : FSM_NO_EVENT;
 }
 
-static void act(struct guide_ctx *ctx, struct fw_rng *rng,
-		const struct fw_params *p, const struct percept *pc,
-		struct fw_command *cmd)
+static void approach_goal_act(void *c, const struct fsm_io *io)
 {
-	cmd->shell = HAL_SHELL_GREEN;
-	switch (ctx->rec.state) {
-	case GUIDE_EXPLORE_FOR_GOAL:
-		/* Some explorers walk back along a wall (after the half turn
-		 * away from the object), the others wander. */
-		if (ctx->walk.wall_side != 0 &&
-		    !(ctx->walk.turn_dir != 0 &&
-		      pc->now_s < ctx->walk.phase_end_s)) {
-			ctx->walk.turn_dir = 0;
-			motion_wall_follow(&ctx->walk, p, pc, cmd);
-			break;
-		}
-		motion_random_walk(&ctx->walk, rng, p, pc, cmd);
-		break;
-	case GUIDE_EXPLORE_FOR_OBJECT:
-		motion_random_walk(&ctx->walk, rng, p, pc, cmd);
-		break;
-	case GUIDE_APPROACH_OBJECT:
-		if (!pc->object.visible) {
-			motion_turn(ctx->object_bearing >= 0.0f ? 1 : -1,
-				    p->turn_pwm, cmd);
-			break;
-		}
-		/* Unlike Push Mode's approach this one keeps its speed: an
-		 * explorer only needs to reach the object, and slowing it
-		 * down too cost exp2 three of five runs (docs/firmware.md). */
-		motion_steer(p, pc, pc->object.bearing_rad, p->cruise_pwm,
-			     pc->object.width_frac < 0.3f, cmd);
-		break;
-	case GUIDE_CHECK_HOME_OBJECT:
-		motion_turn(1, p->turn_pwm, cmd);
-		break;
-	case GUIDE_APPROACH_GOAL:
-		if (!pc->goal.visible) {
-			motion_stop(cmd);
-			break;
-		}
-		/* Walk the middle of a corridor, so the guide ends up where
-		 * the object can be pushed past it. */
-		motion_steer(p, pc,
-			     pc->goal.bearing_rad +
-				     motion_corridor_correction(p, pc),
-			     p->cruise_pwm, 1, cmd);
-		break;
-	case GUIDE_LIGHT_AND_TURN:
-		cmd->shell = HAL_SHELL_ORANGE;
-		motion_turn(ctx->turn_dir, p->wait_turn_pwm, cmd);
-		break;
-	case GUIDE_FOLLOW_OBJECT:
-		cmd->shell = HAL_SHELL_ORANGE;
-		if (!pc->object.visible) {
-			motion_stop(cmd);
-			break;
-		}
-		/* Turn on the spot only: keep the object centred. */
-		motion_steer(p, pc, pc->object.bearing_rad, 0, 0, cmd);
-		break;
-	default:
-		motion_stop(cmd);
-		break;
+	const struct percept *pc = io->pc;
+
+	(void)c;
+	if (!pc->goal.visible) {
+		motion_stop(io->cmd);
+		return;
 	}
+	/* Walk the middle of a corridor, so the guide ends up where the
+	 * object can be pushed past it. */
+	motion_steer(io->p, pc,
+		     pc->goal.bearing_rad +
+			     motion_corridor_correction(io->p, pc),
+		     io->p->cruise_pwm, 1, io->cmd);
+}
+
+/* ---- Light Color & Turn, Follow Object & Wait: standing as a guide -- */
+
+static void light_entry(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+
+	ctx->turn_dir = fw_rng_sign(io->rng);
+}
+
+static void light_act(void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+
+	io->cmd->shell = HAL_SHELL_ORANGE;
+	motion_turn(ctx->turn_dir, io->p->wait_turn_pwm, io->cmd);
+}
+
+static uint8_t follow_event(const void *c, const struct fsm_io *io)
+{
+	const struct percept *pc = io->pc;
+
+	if (pc->object.visible &&
+	    (pc->object.distance_m <= io->p->guide_join_m ||
+	     pc->object_reached))
+		return GUIDE_EV_OBJECT_ARRIVED;
+	return object_lost(c, io) ? GUIDE_EV_OBJECT_LOST : FSM_NO_EVENT;
+}
+
+static void follow_act(void *c, const struct fsm_io *io)
+{
+	const struct percept *pc = io->pc;
+
+	(void)c;
+	io->cmd->shell = HAL_SHELL_ORANGE;
+	if (!pc->object.visible) {
+		motion_stop(io->cmd);
+		return;
+	}
+	/* Turn on the spot only: keep the object centred. */
+	motion_steer(io->p, pc, pc->object.bearing_rad, 0, 0, io->cmd);
+}
+
+static const struct fsm_state guide_states[] = {
+	[GUIDE_EXPLORE_FOR_OBJECT] = {
+		.name = "guide/explore-for-object",
+		.on_entry = explore_entry,
+		.pick_event = object_seen_event,
+		.act = explore_object_act,
+	},
+	[GUIDE_APPROACH_OBJECT] = {
+		.name = "guide/approach-object",
+		.pick_event = approach_object_event,
+		.act = approach_object_act,
+	},
+	[GUIDE_CHECK_HOME_OBJECT] = {
+		.name = "guide/check-home-object",
+		.pick_event = check_event,
+		.act = turn_act,
+	},
+	[GUIDE_EXPLORE_FOR_GOAL] = {
+		.name = "guide/explore-for-goal",
+		.on_entry = explore_goal_entry,
+		.pick_event = explore_goal_event,
+		.act = explore_goal_act,
+	},
+	[GUIDE_APPROACH_GOAL] = {
+		.name = "guide/approach-goal",
+		.on_entry = approach_goal_entry,
+		.pick_event = approach_goal_event,
+		.act = approach_goal_act,
+	},
+	[GUIDE_LIGHT_AND_TURN] = {
+		.name = "guide/light-and-turn",
+		.on_entry = light_entry,
+		.pick_event = object_seen_event,
+		.act = light_act,
+	},
+	[GUIDE_FOLLOW_OBJECT] = {
+		.name = "guide/follow-object",
+		.pick_event = follow_event,
+		.act = follow_act,
+	},
+	[GUIDE_DONE] = {
+		.name = "guide/done",
+		.act = stop_act,
+	},
+};
+
+FSM_STATIC_CHECK(guide_states_counted,
+		 FSM_COUNT_OF(guide_states) == GUIDE_STATE_COUNT);
+FSM_STATIC_CHECK(guide_events_named,
+		 FSM_COUNT_OF(guide_event_names) == GUIDE_EVENT_COUNT);
+FSM_STATIC_CHECK(guide_transitions_counted,
+		 FSM_COUNT_OF(guide_transitions) == GUIDE_TRANSITION_COUNT);
+
+const struct fsm_table guide_table = {
+	"guide",
+	guide_transitions, GUIDE_TRANSITION_COUNT,
+	guide_states, GUIDE_STATE_COUNT,
+	guide_event_names, GUIDE_EVENT_COUNT,
+};
+
+void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
+		 const struct fw_params *p, double now_s)
+{
+	fsm_reset(&ctx->rec, GUIDE_EXPLORE_FOR_OBJECT, now_s);
+	ctx->object_seen_s = now_s;
+	ctx->goal_seen_s = now_s;
+	ctx->object_bearing = 0.0f;
+	ctx->turn_dir = 1;
+	/* A fresh walk, without the half turn: nothing to leave behind. */
+	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 
 enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
@@ -243,7 +357,7 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 			      const struct percept *pc,
 			      struct fw_command *cmd)
 {
-	uint8_t event;
+	const struct fsm_io io = { rng, p, pc, cmd };
 
 	if (pc->object.visible) {
 		ctx->object_seen_s = pc->now_s;
@@ -251,12 +365,6 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 	}
 	if (pc->goal.visible)
 		ctx->goal_seen_s = pc->now_s;
-	event = pick_event(ctx, p, pc);
-	if (event != NO_EVENT &&
-	    fsm_dispatch(&guide_table, &ctx->rec, event, pc->now_s) !=
-		    FSM_NO_TRANSITION)
-		enter_state(ctx, rng, p, pc->now_s);
-
-	act(ctx, rng, p, pc, cmd);
+	fsm_step(&guide_table, &ctx->rec, ctx, &io);
 	return ctx->rec.state == GUIDE_DONE ? GUIDE_JOIN_PUSH : GUIDE_CONTINUE;
 }

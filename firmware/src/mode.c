@@ -4,21 +4,23 @@
  */
 #include "mode.h"
 
-static const char *const mode_state_names[] = {
-	"check-home-object",
-	"push",
-	"guide",
+/* Names only: fw.c runs the first turn and hands over to the modes. */
+static const struct fsm_state mode_states[] = {
+	[MODE_CHECK_HOME_OBJECT] = { .name = "check-home-object" },
+	[MODE_PUSH] = { .name = "push" },
+	[MODE_GUIDE] = { .name = "guide" },
 };
 
 static const char *const mode_event_names[] = {
-	"saw-both",
-	"saw-object-only",
-	"saw-home-only",
-	"saw-neither",
-	"guide-done",
-	"search-gave-up",
+	[MODE_EV_SAW_BOTH] = "saw-both",
+	[MODE_EV_SAW_OBJECT_ONLY] = "saw-object-only",
+	[MODE_EV_SAW_HOME_ONLY] = "saw-home-only",
+	[MODE_EV_SAW_NEITHER] = "saw-neither",
+	[MODE_EV_GUIDE_DONE] = "guide-done",
+	[MODE_EV_SEARCH_GAVE_UP] = "search-gave-up",
 };
 
+/* docs/firmware.md, "Top level (thesis Fig. 3.2)": one line per row. */
 static const struct fsm_transition mode_transitions[] = {
 	{ MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_BOTH, MODE_PUSH },
 	{ MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_OBJECT_ONLY, MODE_PUSH },
@@ -29,7 +31,7 @@ static const struct fsm_transition mode_transitions[] = {
 };
 
 FSM_STATIC_CHECK(mode_states_named,
-		 FSM_COUNT_OF(mode_state_names) == MODE_STATE_COUNT);
+		 FSM_COUNT_OF(mode_states) == MODE_STATE_COUNT);
 FSM_STATIC_CHECK(mode_events_named,
 		 FSM_COUNT_OF(mode_event_names) == MODE_EVENT_COUNT);
 FSM_STATIC_CHECK(mode_transitions_counted,
@@ -38,6 +40,6 @@ FSM_STATIC_CHECK(mode_transitions_counted,
 const struct fsm_table mode_table = {
 	"mode",
 	mode_transitions, MODE_TRANSITION_COUNT,
-	mode_state_names, MODE_STATE_COUNT,
+	mode_states, MODE_STATE_COUNT,
 	mode_event_names, MODE_EVENT_COUNT,
 };

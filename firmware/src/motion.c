@@ -3,6 +3,14 @@
  */
 #include "motion.h"
 
+/* A sonar with no echo counts as a wall this far (hal.h: about the
+ * sensor's 4 m range), so a side without echo is the roomier one. */
+#define NO_ECHO_AS_M 4.0f
+
+/* Wall following steers by the distance error, capped at this bearing
+ * (ours): far from the wall it closes in at a steady angle. */
+#define WALL_ERROR_MAX_RAD 0.5f
+
 /* Table 4.1's row IRk is HAL sensor (k mod 9): IR1 left 90, IR2 left 45,
  * IR3 front-left, IR4 front-right, IR5 right 45, IR6 right 90, IR7
  * back-right, IR8 back, IR9 back-left. */
@@ -54,8 +62,8 @@ void motion_walk_reset(struct walk_ctx *walk, struct fw_rng *rng,
 static int8_t escape_direction(struct fw_rng *rng, const struct fw_params *p,
 			       const struct percept *pc)
 {
-	float l = pc->sonar_left_m < 0.0f ? 4.0f : pc->sonar_left_m;
-	float r = pc->sonar_right_m < 0.0f ? 4.0f : pc->sonar_right_m;
+	float l = pc->sonar_left_m < 0.0f ? NO_ECHO_AS_M : pc->sonar_left_m;
+	float r = pc->sonar_right_m < 0.0f ? NO_ECHO_AS_M : pc->sonar_right_m;
 	float fl = pc->ir[HAL_IR_FRONT_LEFT], fr = pc->ir[HAL_IR_FRONT_RIGHT];
 
 	if (pc->front_contact && fl != fr)
@@ -63,7 +71,7 @@ static int8_t escape_direction(struct fw_rng *rng, const struct fw_params *p,
 	/* Mostly toward the side with more room, sometimes the other. */
 	if (l != r && fw_rng_range(rng, 0.0f, 1.0f) < p->walk_room_bias)
 		return l > r ? 1 : -1;
-	return (fw_rng_next(rng) & 1u) ? 1 : -1;
+	return fw_rng_sign(rng);
 }
 
 void motion_random_walk(struct walk_ctx *walk, struct fw_rng *rng,
@@ -79,7 +87,7 @@ void motion_random_walk(struct walk_ctx *walk, struct fw_rng *rng,
 		motion_walk_reset(walk, rng, p, pc->now_s);
 	if (walk->turn_dir == 0 && (blocked || pc->now_s >= walk->phase_end_s)) {
 		walk->turn_dir = blocked ? escape_direction(rng, p, pc) :
-			((fw_rng_next(rng) & 1u) ? 1 : -1);
+					   fw_rng_sign(rng);
 		walk->phase_end_s = pc->now_s +
 			fw_rng_range(rng, p->walk_turn_min_s,
 				     p->walk_turn_max_s);
@@ -113,10 +121,10 @@ void motion_wall_follow(struct walk_ctx *walk, const struct fw_params *p,
 		return;
 	}
 	err = d - p->follow_wall_m;
-	if (err > 0.5f)
-		err = 0.5f;
-	if (err < -0.5f)
-		err = -0.5f;
+	if (err > WALL_ERROR_MAX_RAD)
+		err = WALL_ERROR_MAX_RAD;
+	if (err < -WALL_ERROR_MAX_RAD)
+		err = -WALL_ERROR_MAX_RAD;
 	motion_steer(p, pc, (float)side * err, p->cruise_pwm, 1, cmd);
 }
 

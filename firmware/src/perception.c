@@ -6,6 +6,14 @@
 
 #include "perception.h"
 
+/* A field of view of a full turn (2 pi = 6.283 rad) or more is no lens:
+ * such a frame is garbage. */
+#define FOV_MAX_RAD 6.3f
+
+/* Half an apparent width this near a right angle (86 degrees) is a thing
+ * touching the lens: distance 0 rather than tan()'s blow-up. */
+#define HALF_WIDTH_TOUCHING_RAD 1.5f
+
 /* Log scale: the IR counts fall off steeply with distance, their log
  * about linearly, which is what the Braitenberg weights expect. */
 static float ir_activation(const struct fw_params *p, uint16_t raw)
@@ -43,7 +51,7 @@ static float distance_from_width(float diameter_m, float width_rad)
 
 	if (half <= 0.0f)
 		return INFINITY;
-	if (half >= 1.5f)
+	if (half >= HALF_WIDTH_TOUCHING_RAD)
 		return 0.0f;
 	return 0.5f * diameter_m / tanf(half);
 }
@@ -96,7 +104,7 @@ static void fill_target(struct percept_target *t,
 static int frame_usable(const struct hal_camera_frame *f)
 {
 	return f != NULL && f->width_px > 0 && isfinite(f->fov_rad) &&
-	       f->fov_rad > 0.0f && f->fov_rad < 6.3f;
+	       f->fov_rad > 0.0f && f->fov_rad < FOV_MAX_RAD;
 }
 
 /* A green blob over the goal's span (with margin) that looks nearer. */

@@ -138,10 +138,10 @@ static void null_arguments_are_refused(void **state)
 	struct fw fw;
 
 	(void)state;
-	assert_int_equal(fw_init(NULL, NULL, 1, &r.hal), FW_SENSOR_FAULT);
-	assert_int_equal(fw_init(&fw, NULL, 1, NULL), FW_SENSOR_FAULT);
-	assert_int_equal(fw_step(NULL, &r.hal), FW_SENSOR_FAULT);
-	assert_int_equal(fw_step(&r.fw, NULL), FW_SENSOR_FAULT);
+	assert_int_equal(fw_init(NULL, NULL, 1, &r.hal), FW_ARG_ERROR);
+	assert_int_equal(fw_init(&fw, NULL, 1, NULL), FW_ARG_ERROR);
+	assert_int_equal(fw_step(NULL, &r.hal), FW_ARG_ERROR);
+	assert_int_equal(fw_step(&r.fw, NULL), FW_ARG_ERROR);
 }
 
 static void nan_bearing_drives_straight(void **state)

@@ -73,7 +73,7 @@ static void tables_are_well_formed(void **state)
 		const struct fsm_table *tb = tables[t];
 
 		for (i = 0; i < tb->state_count; i++)
-			assert_non_null(tb->state_names[i]);
+			assert_non_null(tb->states[i].name);
 		for (i = 0; i < tb->event_count; i++)
 			assert_non_null(tb->event_names[i]);
 		for (i = 0; i < tb->transition_count; i++) {
@@ -108,7 +108,7 @@ static void only_done_is_final(void **state)
 				assert_false(leaves);
 			else if (!leaves)
 				fail_msg("%s: %s cannot be left", tb->name,
-					 tb->state_names[s]);
+					 tb->states[s].name);
 		}
 	}
 }
