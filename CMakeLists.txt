@@ -3,8 +3,9 @@ project(khepera_swarm C)
 
 # KHEPERA_PLATFORM selects what is built:
 #   sil     - firmware, shared HAL code, the simulator and every host test
-#   korebot - firmware, shared HAL code, the robot HAL, khepera_fw and the
-#             tests that run under QEMU (use with cmake/korebot-toolchain.cmake)
+#   korebot - firmware, shared HAL code, the robot HAL, the robot program
+#             app/korebot/khepera_fw and the tests that run under QEMU (use
+#             with cmake/korebot-toolchain.cmake)
 set(KHEPERA_PLATFORM "sil" CACHE STRING "sil or korebot")
 set_property(CACHE KHEPERA_PLATFORM PROPERTY STRINGS sil korebot)
 option(KHEPERA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
@@ -31,6 +32,7 @@ if(KHEPERA_PLATFORM STREQUAL "sil")
   add_subdirectory(sil)
 elseif(KHEPERA_PLATFORM STREQUAL "korebot")
   add_subdirectory(hal/korebot)
+  add_subdirectory(app/korebot)
 else()
   message(FATAL_ERROR "KHEPERA_PLATFORM must be sil or korebot, not '${KHEPERA_PLATFORM}'")
 endif()

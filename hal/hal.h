@@ -139,4 +139,10 @@ double hal_time_s(hal_t *hal);
 /* The period at which the caller runs fw_step(), in seconds (> 0). */
 double hal_tick_period_s(hal_t *hal);
 
+/* The firmware's control period unless told otherwise: 20 Hz (ours; it is
+ * V-REP's default 50 ms simulation step, the thesis gives no rate). The
+ * simulator's lockstep tick, the robot HAL's default and khepera_fw's
+ * --tick default are this one constant. */
+#define HAL_TICK_DEFAULT_S 0.05
+
 #endif /* HAL_H */

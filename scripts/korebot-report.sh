@@ -15,7 +15,7 @@ if [ $# -ne 1 ]; then
 	echo "usage: $0 BUILD_DIR" >&2
 	exit 2
 fi
-bin="$1/hal/korebot/khepera_fw"
+bin="$1/app/korebot/khepera_fw"
 if [ ! -f "$bin" ]; then
 	echo "korebot-report: $bin is not built" >&2
 	exit 1

@@ -184,13 +184,8 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 }
 
 /* ---- Approach Home or a guide --------------------------------------- */
-
-static void approach_goal_entry(void *c, const struct fsm_io *io)
-{
-	struct guide_ctx *ctx = c;
-
-	ctx->goal_seen_s = io->pc->now_s;
-}
+/* (No on_entry: it is entered on seeing the goal, and guide_step() has
+ * already noted that tick as the goal's last sighting.) */
 
 /* Close enough to the goal to stand as the next guide. Bumping into
  * something is no reason to stand: avoidance takes the robot round it. */
@@ -305,7 +300,6 @@ static const struct fsm_state guide_states[] = {
 	},
 	[GUIDE_APPROACH_GOAL] = {
 		.name = "guide/approach-goal",
-		.on_entry = approach_goal_entry,
 		.pick_event = approach_goal_event,
 		.act = approach_goal_act,
 	},

@@ -270,7 +270,6 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	ctx->object_seen_s = now_s;
 	ctx->object_bearing = 0.0f;
 	ctx->circle_dir = 1;
-	ctx->state_limit_s = 0.0;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 

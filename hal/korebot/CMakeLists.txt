@@ -1,6 +1,6 @@
 # The robot HAL (hal.h over the Khepera III's I2C devices, V4L2 and
-# CLOCK_MONOTONIC) and the robot program khepera_fw. C99 for K-Team's
-# GCC 4.1. docs/korebot.md.
+# CLOCK_MONOTONIC) and its control loop; the program that runs the firmware
+# on it is app/korebot/khepera_fw. C99 for K-Team's GCC 4.1. docs/korebot.md.
 include(CheckSymbolExists)
 
 add_library(hal_korebot STATIC
@@ -24,7 +24,3 @@ unset(CMAKE_REQUIRED_DEFINITIONS)
 if(NOT KOREBOT_CLOCK_IN_LIBC)
   target_link_libraries(hal_korebot PUBLIC rt)
 endif()
-
-add_executable(khepera_fw khepera_fw.c)
-target_link_libraries(khepera_fw PRIVATE hal_korebot firmware)
-khepera_c99(khepera_fw)

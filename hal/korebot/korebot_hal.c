@@ -56,7 +56,7 @@ struct korebot_hal_config korebot_hal_config_default(void)
 {
 	struct korebot_hal_config c;
 
-	c.tick_s = 0.05;
+	c.tick_s = HAL_TICK_DEFAULT_S;
 	c.ir_stale_s = 0.5;
 	c.camera_stale_s = 1.0;
 	c.sonar_mask = KH3_SONAR_MASK_ALL;
@@ -264,7 +264,7 @@ double hal_time_s(hal_t *hal)
 double hal_tick_period_s(hal_t *hal)
 {
 	if (!hal)
-		return 0.05;
+		return HAL_TICK_DEFAULT_S;
 	return hal->cfg.tick_s;
 }
 

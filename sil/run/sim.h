@@ -17,10 +17,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hal.h"
 #include "scenario/scenario.h"
 
 /* 20 Hz: the firmware's control period on the robot and in the SIL. */
-#define SIM_FIRMWARE_TICK_S 0.05
+#define SIM_FIRMWARE_TICK_S HAL_TICK_DEFAULT_S
 
 struct sim_options {
 	double until_s;          /* stop here (<= 0: the scenario's limit) */

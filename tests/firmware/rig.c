@@ -35,6 +35,12 @@ void rig_step(struct rig *r, double dt)
 	assert_int_equal(fw_step(&r->fw, &r->hal), FW_OK);
 }
 
+void rig_at(struct rig *r, double t_s)
+{
+	r->hal.time_s = t_s;
+	assert_int_equal(fw_step(&r->fw, &r->hal), FW_OK);
+}
+
 void rig_run(struct rig *r, double seconds)
 {
 	double end = r->hal.time_s + seconds;
@@ -61,7 +67,7 @@ void rig_touch_front(struct rig *r)
 
 void rig_expect_transition(const struct fsm_table *t,
 			   const struct fsm_record *rec, uint8_t from,
-			   uint8_t event, uint8_t *covered)
+			   uint8_t event, uint8_t to, uint8_t *covered)
 {
 	size_t i;
 
@@ -72,14 +78,23 @@ void rig_expect_transition(const struct fsm_table *t,
 	if (i == t->transition_count)
 		fail_msg("%s has no transition %s --%s-->", t->name,
 			 fsm_state_name(t, from), fsm_event_name(t, event));
-	if (rec->last_transition != (int16_t)i ||
-	    rec->state != t->transitions[i].to)
+	if (rec->last_transition != (int16_t)i || rec->state != to)
 		fail_msg("%s: expected %s --%s--> %s, but the robot is in %s "
-			 "(last transition %d)", t->name,
+			 "(last transition %d, the table's row %d)", t->name,
 			 fsm_state_name(t, from), fsm_event_name(t, event),
-			 fsm_state_name(t, t->transitions[i].to),
-			 fsm_state_name(t, rec->state), rec->last_transition);
+			 fsm_state_name(t, to), fsm_state_name(t, rec->state),
+			 rec->last_transition, (int)i);
 	covered[i] = 1;
+}
+
+void rig_expect_stay(const struct fsm_table *t, const struct fsm_record *rec,
+		     uint8_t state, uint32_t before)
+{
+	if (rec->state != state || rec->transition_count != before)
+		fail_msg("%s: expected to stay in %s, but the robot is in %s "
+			 "after %u transitions", t->name,
+			 fsm_state_name(t, state), fsm_state_name(t, rec->state),
+			 (unsigned)(rec->transition_count - before));
 }
 
 void rig_assert_all_covered(const struct fsm_table *t, const uint8_t *covered)

@@ -24,6 +24,10 @@ void rig_put_guide(struct rig *r, enum guide_state s);
 /* Advance the clock by dt and run one fw_step (asserts FW_OK). */
 void rig_step(struct rig *r, double dt);
 
+/* Set the clock to t_s (absolute) and run one fw_step (asserts FW_OK):
+ * for thresholds, which need a step exactly at the boundary. */
+void rig_at(struct rig *r, double t_s);
+
 /* Step at the fake HAL's tick for the given seconds. */
 void rig_run(struct rig *r, double seconds);
 
@@ -35,16 +39,21 @@ void rig_run_until_transition(struct rig *r, const struct fsm_record *rec,
 void rig_touch_front(struct rig *r); /* both front IR at contact */
 #define RIG_SMALL_OBJECT_M 3.0f  /* object this far: small blob */
 
-
-
 /*
- * Assert that the last step took the table's transition (from, event):
- * rec is in its target state and rec->last_transition is its index. Marks
- * covered[index] so rig_assert_all_covered() can tell untested transitions.
+ * Assert that the last step took the transition from --event--> to, where
+ * to is what the test expects (the thesis or docs/firmware.md), never read
+ * from the table: rec is in state to, and rec->last_transition is the
+ * table's row for (from, event). Marks covered[row] so
+ * rig_assert_all_covered() can tell untested transitions.
  */
 void rig_expect_transition(const struct fsm_table *t,
 			   const struct fsm_record *rec, uint8_t from,
-			   uint8_t event, uint8_t *covered);
+			   uint8_t event, uint8_t to, uint8_t *covered);
+
+/* Assert that rec is still in state and took no transition since
+ * before (its transition_count then). */
+void rig_expect_stay(const struct fsm_table *t, const struct fsm_record *rec,
+		     uint8_t state, uint32_t before);
 
 /* Fail, naming them, if any of the table's transitions was never covered. */
 void rig_assert_all_covered(const struct fsm_table *t, const uint8_t *covered);

@@ -1,12 +1,16 @@
 /*
  * test_guide_transitions.c - every transition of Guide Mode (guide_table),
- * driven by what the robot sees through the fake HAL.
+ * driven by what the robot sees through the fake HAL. Each test states the
+ * state it expects, from the thesis's Fig. 3.3 (and Fig. 3.4 for the
+ * robot in the line of sight) or the row of docs/firmware.md's guide_table
+ * it checks; limits are tried on both sides.
  */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "perception.h"
 #include "rig.h"
 
 static uint8_t covered[GUIDE_TRANSITION_COUNT];
@@ -20,10 +24,17 @@ static int setup(void **state)
 	return 0;
 }
 
-static void expect(uint8_t from, uint8_t event)
+static void expect(uint8_t from, uint8_t event, uint8_t to)
 {
-	rig_expect_transition(&guide_table, &r.fw.guide.rec, from, event,
+	rig_expect_transition(&guide_table, &r.fw.guide.rec, from, event, to,
 			      covered);
+}
+
+static void stays(uint8_t state)
+{
+	rig_expect_stay(&guide_table, &r.fw.guide.rec, state,
+			r.fw.guide.rec.transition_count);
+	assert_int_equal(r.fw.mode.rec.state, MODE_GUIDE);
 }
 
 static void see_object_at(float distance_m)
@@ -36,23 +47,49 @@ static void see_home_at(float distance_m)
 	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.0f, 0.5f, distance_m);
 }
 
+static void see_guide_at(float distance_m)
+{
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.0f, 0.128f,
+			    distance_m);
+}
+
+/* The distance the robot estimates for what the fake HAL shows now. */
+static float estimated_goal_m(void)
+{
+	struct percept pc;
+
+	percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
+		       &r.hal.frame, 0.0);
+	assert_true(pc.goal.visible);
+	return pc.goal.distance_m;
+}
+
+/* Fig. 3.3: Explore for Object --object seen--> Approach Object (row 0). */
 static void explore_sees_object(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_step(&r, 0.05);
+	stays(GUIDE_EXPLORE_FOR_OBJECT);
 	see_object_at(4.0f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_EXPLORE_FOR_OBJECT, GUIDE_EV_OBJECT_SEEN);
+	expect(GUIDE_EXPLORE_FOR_OBJECT, GUIDE_EV_OBJECT_SEEN,
+	       GUIDE_APPROACH_OBJECT);
 }
 
+/* docs/firmware.md guide_table row 1: out of view 2 s is not yet lost. */
 static void approach_object_loses_it(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_APPROACH_OBJECT);
-	rig_run(&r, r.fw.params.target_lost_s + 0.2);
-	expect(GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_LOST);
+	rig_at(&r, 2.0);
+	stays(GUIDE_APPROACH_OBJECT);
+	rig_at(&r, 2.05);
+	expect(GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_LOST,
+	       GUIDE_EXPLORE_FOR_OBJECT);
 }
 
+/* Fig. 3.3: Approach Object --reached--> Check Home & Object (row 2). */
 static void approach_object_reaches_it(void **state)
 {
 	(void)state;
@@ -60,20 +97,26 @@ static void approach_object_reaches_it(void **state)
 	see_object_at(0.3f);
 	rig_touch_front(&r);
 	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_REACHED);
+	expect(GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_REACHED,
+	       GUIDE_CHECK_HOME_OBJECT);
 }
 
+/* docs/firmware.md guide_table row 3: approach_timeout_s is 40 s. */
 static void approach_object_times_out(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_APPROACH_OBJECT);
 	see_object_at(4.0f);
-	rig_run(&r, r.fw.params.approach_timeout_s - 1.0);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_OBJECT);
-	rig_run_until_transition(&r, &r.fw.guide.rec, 1.5);
-	expect(GUIDE_APPROACH_OBJECT, GUIDE_EV_TIMEOUT);
+	rig_run(&r, 39.9);
+	rig_at(&r, 40.0);
+	stays(GUIDE_APPROACH_OBJECT);
+	rig_at(&r, 40.05);
+	expect(GUIDE_APPROACH_OBJECT, GUIDE_EV_TIMEOUT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
 }
 
+/* Fig. 3.3: from the object, Home or a guide observable: "the robot
+ * starts to perform the Push Mode" (row 4, then mode_table row 4). */
 static void check_sees_goal_and_joins_pushers(void **state)
 {
 	(void)state;
@@ -81,33 +124,42 @@ static void check_sees_goal_and_joins_pushers(void **state)
 	see_object_at(0.3f);
 	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 2, 4);
 	rig_step(&r, 0.05);
-	expect(GUIDE_CHECK_HOME_OBJECT, GUIDE_EV_GOAL_SEEN);
+	expect(GUIDE_CHECK_HOME_OBJECT, GUIDE_EV_GOAL_SEEN, GUIDE_DONE);
 	/* Done means Push Mode from the start. */
 	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
 	assert_int_equal(r.fw.obp.rec.state, OBP_SEARCH_OBJECT);
 }
 
+/* Fig. 3.3: no goal after the full turn: explore back (row 5), at the
+ * instant the turn (scan_duration_s) is over. */
 static void check_sees_no_goal(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_CHECK_HOME_OBJECT);
 	see_object_at(0.3f);
-	rig_run(&r, r.fw.params.scan_duration_s - 0.2);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_CHECK_HOME_OBJECT);
-	rig_run(&r, 0.4);
-	expect(GUIDE_CHECK_HOME_OBJECT, GUIDE_EV_NO_GOAL);
+	rig_at(&r, (double)r.fw.params.scan_duration_s - 0.01);
+	stays(GUIDE_CHECK_HOME_OBJECT);
+	/* It turns on the spot while it looks. */
+	assert_true(r.hal.right_pwm > 0 && r.hal.left_pwm == -r.hal.right_pwm);
+	rig_at(&r, (double)r.fw.params.scan_duration_s);
+	expect(GUIDE_CHECK_HOME_OBJECT, GUIDE_EV_NO_GOAL,
+	       GUIDE_EXPLORE_FOR_GOAL);
 }
 
+/* Fig. 3.3: Explore for Home or guide --seen--> Approach (row 6). */
 static void explore_for_goal_sees_guide(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.0f, 0.128f,
-			    r.fw.params.guide_spacing_m + 1.0f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN);
+	stays(GUIDE_EXPLORE_FOR_GOAL);
+	see_guide_at(r.fw.params.guide_spacing_m + 1.0f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN, GUIDE_APPROACH_GOAL);
 }
 
+/* docs/firmware.md guide_table row 7: the goal first seen already within
+ * its spacing: join the pushers. */
 static void explore_for_goal_finds_trail_already_here(void **state)
 {
 	(void)state;
@@ -115,19 +167,48 @@ static void explore_for_goal_finds_trail_already_here(void **state)
 	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f,
 			    r.fw.params.guide_spacing_m - 0.5f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
 	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
 	assert_false(fw_is_guide(&r.fw));
 }
 
+/* The spacing is Home's (5 m) for Home, the guides' (3.5 m) for a guide;
+ * a goal exactly at the spacing is within it. */
+static void goal_spacing_depends_on_the_goal(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	see_home_at(4.5f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	see_guide_at(4.0f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN, GUIDE_APPROACH_GOAL);
+
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	r.fw.params.guide_spacing_m = estimated_goal_m();
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+}
+
+/* docs/firmware.md guide_table row 8: nothing for 900 s: find the object
+ * again. */
 static void explore_for_goal_gives_up(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
-	rig_run(&r, r.fw.params.explore_goal_timeout_s + 0.5);
-	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_TIMEOUT);
+	rig_at(&r, 900.0);
+	stays(GUIDE_EXPLORE_FOR_GOAL);
+	rig_at(&r, 900.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_TIMEOUT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
 }
 
+/* Fig. 3.4: another robot in the line of sight to the goal: abandon and
+ * go back to the object (row 9). */
 static void approach_goal_abandons_for_robot_in_sight(void **state)
 {
 	(void)state;
@@ -136,7 +217,8 @@ static void approach_goal_abandons_for_robot_in_sight(void **state)
 	/* A robot nearer than Home, right in front of it. */
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 1.0f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
 }
 
 static void approach_goal_ignores_robot_off_the_line(void **state)
@@ -146,9 +228,11 @@ static void approach_goal_ignores_robot_off_the_line(void **state)
 	see_home_at(5.0f);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.4f, 0.128f, 1.0f);
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_GOAL);
+	stays(GUIDE_APPROACH_GOAL);
 }
 
+/* Ours (docs/firmware.md, line-of-sight rule): a robot behind the goal is
+ * not in the way; abandon_on_any_robot = 1 is the thesis's rule. */
 static void approach_goal_ignores_robot_behind_goal_unless_strict(void **state)
 {
 	(void)state;
@@ -158,33 +242,55 @@ static void approach_goal_ignores_robot_behind_goal_unless_strict(void **state)
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f,
 			    r.fw.params.guide_spacing_home_m + 4.0f);
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_GOAL);
-	/* The thesis's rule abandons for any robot seen with the goal. */
+	stays(GUIDE_APPROACH_GOAL);
 	r.fw.params.abandon_on_any_robot = 1;
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
 }
 
+/* docs/firmware.md guide_table row 10: goal out of view 2 s is not yet
+ * lost, a tick more is. */
 static void approach_goal_loses_goal(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
-	rig_run(&r, r.fw.params.target_lost_s + 0.2);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_LOST);
+	rig_at(&r, 2.0);
+	stays(GUIDE_APPROACH_GOAL);
+	rig_at(&r, 2.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_LOST, GUIDE_EXPLORE_FOR_GOAL);
 }
 
+/* The goal seen keeps the approach alive; the clock restarts on entry. */
+static void approach_goal_remembers_the_goal(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	rig_at(&r, 10.0);
+	see_guide_at(r.fw.params.guide_spacing_m + 2.0f);
+	rig_at(&r, 10.05);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_GOAL);
+	rig_at(&r, 11.0);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 13.0);
+	stays(GUIDE_APPROACH_GOAL);
+	rig_at(&r, 13.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_LOST, GUIDE_EXPLORE_FOR_GOAL);
+}
+
+/* Fig. 3.3: close enough to Home: stand, shell orange (row 11). */
 static void approach_goal_places_itself(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
 	see_home_at(r.fw.params.guide_spacing_home_m + 1.5f);
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_GOAL);
+	stays(GUIDE_APPROACH_GOAL);
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
 	fake_hal_clear_blobs(&r.hal);
 	see_home_at(r.fw.params.guide_spacing_home_m - 0.8f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
 	assert_true(fw_is_guide(&r.fw));
 }
@@ -194,53 +300,120 @@ static void approach_goal_stands_nearer_to_a_guide(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.0f, 0.128f,
-			    r.fw.params.guide_spacing_m + 0.6f);
+	see_guide_at(r.fw.params.guide_spacing_m + 0.6f);
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_GOAL);
+	stays(GUIDE_APPROACH_GOAL);
 	fake_hal_clear_blobs(&r.hal);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.0f, 0.128f,
-			    r.fw.params.guide_spacing_m - 0.6f);
+	see_guide_at(r.fw.params.guide_spacing_m - 0.6f);
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_LIGHT_AND_TURN);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
+/* docs/firmware.md guide_table row 11: no side sonar nearer than
+ * guide_wall_clearance_m; exactly at it is clear. A 0 cm echo is a wall. */
+static void no_guide_stands_by_a_wall(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_at(3.0f);
+	r.hal.sonar_cm[HAL_SONAR_FRONT_RIGHT] = 59;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	r.hal.sonar_cm[HAL_SONAR_FRONT_RIGHT] = 0;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	/* 50 cm reads as exactly 0.5 m. */
+	r.fw.params.guide_wall_clearance_m = 0.5f;
+	r.hal.sonar_cm[HAL_SONAR_FRONT_RIGHT] = 50;
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
+/* In a corridor a guide stands only near its middle. */
+static void no_guide_stands_off_centre_in_a_corridor(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_at(3.0f);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 70;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 150;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 100;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 100;
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
+/* Fig. 3.3: Light Color & Turn --object seen--> Follow Object & Wait
+ * (row 12). */
 static void light_and_turn_sees_object(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_LIGHT_AND_TURN);
 	rig_run(&r, 5.0);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_LIGHT_AND_TURN);
-	assert_true(r.hal.left_pwm == -r.hal.right_pwm && r.hal.left_pwm != 0);
+	stays(GUIDE_LIGHT_AND_TURN);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
 	see_object_at(4.0f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT);
 	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
 }
 
+/* docs/firmware.md guide_table row 13: object out of view 2 s is not yet
+ * lost, a tick more is. */
 static void follow_loses_object(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
-	rig_run(&r, r.fw.params.target_lost_s + 0.2);
-	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST);
+	rig_at(&r, 2.0);
+	stays(GUIDE_FOLLOW_OBJECT);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	rig_at(&r, 2.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_LIGHT_AND_TURN);
 }
 
+/* Fig. 3.3: the object close enough: join the pushers (row 14). */
 static void follow_object_arrives(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.2f, 0.45f, 3.0f);
 	rig_step(&r, 0.05);
-	assert_int_equal(r.fw.guide.rec.state, GUIDE_FOLLOW_OBJECT);
+	stays(GUIDE_FOLLOW_OBJECT);
 	/* It turns toward the object but stays where it stands. */
 	assert_true(r.hal.right_pwm > 0 && r.hal.left_pwm == -r.hal.right_pwm);
 	fake_hal_clear_blobs(&r.hal);
 	see_object_at(r.fw.params.guide_join_m - 0.1f);
 	rig_step(&r, 0.05);
-	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE);
 	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+}
+
+/* Exactly guide_join_m away is arrived; so is an object that fills the
+ * view, however far the estimate says it is. */
+static void follow_object_arrival_edges(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	see_object_at(2.0f);
+	{
+		struct percept pc;
+
+		percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
+			       &r.hal.frame, 0.0);
+		r.fw.params.guide_join_m = pc.object.distance_m;
+	}
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE);
+
+	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	r.fw.params.guide_join_m = 0.01f;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 0, 120);
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE);
 }
 
 static void every_transition_is_tested(void **state)
@@ -261,6 +434,7 @@ int main(void)
 		cmocka_unit_test_setup(explore_for_goal_sees_guide, setup),
 		cmocka_unit_test_setup(explore_for_goal_finds_trail_already_here,
 				       setup),
+		cmocka_unit_test_setup(goal_spacing_depends_on_the_goal, setup),
 		cmocka_unit_test_setup(explore_for_goal_gives_up, setup),
 		cmocka_unit_test_setup(approach_goal_abandons_for_robot_in_sight,
 				       setup),
@@ -270,12 +444,17 @@ int main(void)
 			approach_goal_ignores_robot_behind_goal_unless_strict,
 			setup),
 		cmocka_unit_test_setup(approach_goal_loses_goal, setup),
+		cmocka_unit_test_setup(approach_goal_remembers_the_goal, setup),
 		cmocka_unit_test_setup(approach_goal_places_itself, setup),
 		cmocka_unit_test_setup(approach_goal_stands_nearer_to_a_guide,
+				       setup),
+		cmocka_unit_test_setup(no_guide_stands_by_a_wall, setup),
+		cmocka_unit_test_setup(no_guide_stands_off_centre_in_a_corridor,
 				       setup),
 		cmocka_unit_test_setup(light_and_turn_sees_object, setup),
 		cmocka_unit_test_setup(follow_loses_object, setup),
 		cmocka_unit_test_setup(follow_object_arrives, setup),
+		cmocka_unit_test_setup(follow_object_arrival_edges, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

@@ -19,3 +19,8 @@ endforeach()
 khepera_test(test_korebot_fw test_korebot_fw.c LIBS fake_kh3 hal_korebot
              firmware m)
 khepera_c99(test_korebot_fw)
+
+# the robot program's command line (app/korebot)
+khepera_test(test_khepera_fw_args test_khepera_fw_args.c LIBS khepera_fw_args
+             hal_korebot m)
+khepera_c99(test_khepera_fw_args)
