@@ -32,7 +32,7 @@ enum fw_status fw_init(struct fw *fw, const struct fw_params *params,
 	fsm_reset(&fw->mode.rec, MODE_CHECK_HOME_OBJECT, fw->last_time_s);
 	obp_reset(&fw->obp, &fw->rng, &fw->params, fw->last_time_s);
 	guide_reset(&fw->guide, &fw->rng, &fw->params, fw->last_time_s);
-	fw->command.shell = HAL_SHELL_GREEN;
+	/* fw->command is zeroed: wheels 0, shell HAL_SHELL_GREEN. */
 	hal_shell_set(hal, HAL_SHELL_GREEN);
 	return FW_OK;
 }
@@ -45,8 +45,8 @@ static void check_home_object(struct fw *fw, const struct percept *pc)
 
 	m->seen_home |= pc->home.visible;
 	m->seen_object |= pc->object.visible;
+	/* The shell is still green from fw_init(). */
 	motion_turn(1, fw->params.turn_pwm, &fw->command);
-	fw->command.shell = HAL_SHELL_GREEN;
 
 	if (!(m->seen_home && m->seen_object) &&
 	    fsm_time_in_state(&m->rec, pc->now_s) < fw->params.scan_duration_s)
@@ -84,8 +84,8 @@ static void decide(struct fw *fw, const struct percept *pc)
 			       &fw->command) == GUIDE_JOIN_PUSH) {
 			fsm_dispatch(&mode_table, &fw->mode.rec,
 				     MODE_EV_GUIDE_DONE, pc->now_s);
+			/* Done's action already stopped and turned green. */
 			obp_reset(&fw->obp, &fw->rng, &fw->params, pc->now_s);
-			fw->command.shell = HAL_SHELL_GREEN;
 		}
 		break;
 	default:

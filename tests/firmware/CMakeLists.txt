@@ -4,7 +4,8 @@ target_link_libraries(fw_test_rig PUBLIC firmware fake_hal PkgConfig::CMOCKA)
 khepera_c99(fw_test_rig)
 
 foreach(t test_fsm test_braitenberg test_bad_input test_perception test_mode_transitions
-          test_obp_transitions test_guide_transitions)
+          test_obp_transitions test_guide_transitions test_actions test_params
+          test_motion)
   khepera_test(${t} ${t}.c LIBS fw_test_rig firmware fake_hal m)
   khepera_c99(${t})
 endforeach()

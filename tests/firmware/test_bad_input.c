@@ -119,6 +119,88 @@ static void failed_read_stops_the_wheels(void **state)
 	assert_int_equal(r.fw.sensor_faults, 1);
 }
 
+/* Every sensor's failure path (IR, sonar, camera, I/O error or stale):
+ * FW_SENSOR_FAULT, wheels stopped at the HAL and in the command, the
+ * state kept, the fault counted; the next good read carries on. */
+static void each_sensor_failure_stops_the_wheels(void **state)
+{
+	enum hal_status *status[] = { &r.hal.ir_status, &r.hal.sonar_status,
+				      &r.hal.camera_status };
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < 3; i++) {
+		uint8_t before;
+		uint32_t steps, faults = r.fw.sensor_faults;
+
+		rig_run(&r, 0.5);
+		assert_true(r.hal.left_pwm != 0);
+		before = r.fw.mode.rec.state;
+		steps = r.fw.steps;
+		*status[i] = i == 1 ? HAL_ERR_IO : HAL_ERR_STALE;
+		r.hal.time_s += 0.05;
+		assert_int_equal(fw_step(&r.fw, &r.hal), FW_SENSOR_FAULT);
+		assert_int_equal(r.hal.left_pwm, 0);
+		assert_int_equal(r.hal.right_pwm, 0);
+		assert_int_equal(r.fw.command.left_pwm, 0);
+		assert_int_equal(r.fw.command.right_pwm, 0);
+		assert_int_equal(r.fw.mode.rec.state, before);
+		assert_int_equal(r.fw.sensor_faults, faults + 1);
+		assert_int_equal(r.fw.steps, steps);
+		*status[i] = HAL_OK;
+		rig_step(&r, 0.05);
+		assert_true(r.hal.left_pwm != 0);
+		assert_int_equal(r.fw.steps, steps + 1);
+	}
+}
+
+/* fw_init: the parameters given (or the defaults), the HAL's time (0 if
+ * not finite), the shell set green. */
+static void init_takes_params_time_and_sets_green(void **state)
+{
+	struct fw_params p = fw_params_default();
+
+	(void)state;
+	p.turn_pwm = 200;
+	r.hal.time_s = 5.0;
+	r.hal.shell = HAL_SHELL_ORANGE;
+	assert_int_equal(fw_init(&r.fw, &p, 1, &r.hal), FW_OK);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+	assert_true(r.fw.last_time_s == 5.0);
+	assert_true(r.fw.mode.rec.entered_s == 5.0);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.hal.left_pwm, -200);
+	assert_int_equal(r.hal.right_pwm, 200);
+	/* The first turn lasts scan_duration_s from the init time. */
+	rig_at(&r, 5.0 + (double)p.scan_duration_s - 0.01);
+	assert_int_equal(r.fw.mode.rec.state, MODE_CHECK_HOME_OBJECT);
+	r.hal.time_s = NAN;
+	assert_int_equal(fw_init(&r.fw, NULL, 1, &r.hal), FW_OK);
+	assert_true(r.fw.last_time_s == 0.0);
+	assert_int_equal(r.fw.params.turn_pwm, 350);
+	assert_string_equal(fw_state_name(&r.fw), "check-home-object");
+	assert_false(fw_is_guide(&r.fw));
+}
+
+/* One seed, one robot: two robots with different seeds draw differently,
+ * two with the same seed alike. */
+static void seeds_make_robots_differ(void **state)
+{
+	struct rig a, b;
+
+	(void)state;
+	fake_hal_init(&a.hal);
+	fake_hal_init(&b.hal);
+	assert_int_equal(fw_init(&a.fw, NULL, 1, &a.hal), FW_OK);
+	assert_int_equal(fw_init(&b.fw, NULL, 2, &b.hal), FW_OK);
+	assert_true(a.fw.obp.walk.phase_end_s != b.fw.obp.walk.phase_end_s);
+	assert_int_equal(fw_init(&b.fw, NULL, 1, &b.hal), FW_OK);
+	assert_true(a.fw.obp.walk.phase_end_s == b.fw.obp.walk.phase_end_s);
+	assert_true(a.fw.guide.walk.phase_end_s == b.fw.guide.walk.phase_end_s);
+	assert_true(a.fw.obp.walk.phase_end_s != a.fw.guide.walk.phase_end_s);
+	assert_true(a.fw.guide.walk.phase_end_s >= 10.0);
+}
+
 static void stale_camera_stops_the_wheels(void **state)
 {
 	(void)state;
@@ -168,6 +250,11 @@ int main(void)
 		cmocka_unit_test_setup(time_going_backwards_stands_still, setup),
 		cmocka_unit_test_setup(failed_read_stops_the_wheels, setup),
 		cmocka_unit_test_setup(stale_camera_stops_the_wheels, setup),
+		cmocka_unit_test_setup(each_sensor_failure_stops_the_wheels,
+				       setup),
+		cmocka_unit_test_setup(init_takes_params_time_and_sets_green,
+				       setup),
+		cmocka_unit_test_setup(seeds_make_robots_differ, setup),
 		cmocka_unit_test_setup(null_arguments_are_refused, setup),
 		cmocka_unit_test_setup(nan_bearing_drives_straight, setup),
 	};

@@ -7,6 +7,8 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fw.h"
@@ -207,6 +209,66 @@ static void output_stays_in_pwm_range(void **state)
 		    cmd.right_pwm >= -HAL_WHEEL_PWM_MAX);
 }
 
+/*
+ * Every row of Table 4.1 on its own: HAL sensor (k mod 9) at full
+ * activation (4095 counts), base speed 0, so each wheel is the row's weight
+ * times braitenberg_pwm_per_weight (880/70000): Motor 1 the right wheel,
+ * Motor 2 the left (docs/firmware.md's mapping). Truncated toward zero.
+ */
+static void each_table_4_1_row_steers_as_the_thesis_says(void **state)
+{
+	static const struct {
+		const char *row;
+		int sensor, left, right;
+	} rows[] = {
+		{ "IR1 left 90", HAL_IR_LEFT_90, 502, -251 },
+		{ "IR2 left 45", HAL_IR_LEFT_45, 628, -377 },
+		{ "IR3 front-left", HAL_IR_FRONT_LEFT, 754, -880 },
+		{ "IR4 front-right", HAL_IR_FRONT_RIGHT, -880, 754 },
+		{ "IR5 right 45", HAL_IR_RIGHT_45, -377, 628 },
+		{ "IR6 right 90", HAL_IR_RIGHT_90, -251, 502 },
+		{ "IR7 back-right", HAL_IR_BACK_RIGHT, -62, -62 },
+		{ "IR8 back", HAL_IR_BACK, -125, -125 },
+		{ "IR9 back-left", HAL_IR_BACK_LEFT, -62, -62 },
+	};
+	size_t k;
+
+	(void)state;
+	for (k = 0; k < sizeof(rows) / sizeof(rows[0]); k++) {
+		int i;
+
+		for (i = 0; i < HAL_IR_COUNT; i++)
+			ir[i] = 7;
+		ir[rows[k].sensor] = HAL_IR_MAX;
+		percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+		motion_braitenberg(&p, &pc, 0, 0, &cmd);
+		if (abs(cmd.left_pwm - rows[k].left) > 1 ||
+		    abs(cmd.right_pwm - rows[k].right) > 1)
+			fail_msg("%s: wheels %d %d, Table 4.1 says %d %d",
+				 rows[k].row, cmd.left_pwm, cmd.right_pwm,
+				 rows[k].left, rows[k].right);
+	}
+}
+
+/* The wheels are clamped to +-HAL_WHEEL_PWM_MAX, and a NaN activation
+ * (a broken input) does not move them. */
+static void wheels_are_clamped_and_nan_stops(void **state)
+{
+	(void)state;
+	ir[HAL_IR_FRONT_LEFT] = HAL_IR_MAX;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	motion_braitenberg(&p, &pc, 440, 440, &cmd);
+	assert_int_equal(cmd.left_pwm, 1000);
+	assert_true(cmd.right_pwm >= -441 && cmd.right_pwm <= -439);
+	motion_braitenberg(&p, &pc, -440, -440, &cmd);
+	assert_int_equal(cmd.right_pwm, -1000);
+	assert_true(cmd.left_pwm >= 313 && cmd.left_pwm <= 315);
+	pc.ir[HAL_IR_BACK] = NAN;
+	motion_braitenberg(&p, &pc, 440, 440, &cmd);
+	assert_int_equal(cmd.left_pwm, 0);
+	assert_int_equal(cmd.right_pwm, 0);
+}
+
 static void something_behind_slows_down(void **state)
 {
 	(void)state;
@@ -235,6 +297,9 @@ int main(void)
 		cmocka_unit_test_setup(nearer_obstacle_turns_harder, setup),
 		cmocka_unit_test_setup(output_stays_in_pwm_range, setup),
 		cmocka_unit_test_setup(something_behind_slows_down, setup),
+		cmocka_unit_test_setup(
+			each_table_4_1_row_steers_as_the_thesis_says, setup),
+		cmocka_unit_test_setup(wheels_are_clamped_and_nan_stops, setup),
 	};
 
 	return cmocka_run_group_tests_name("braitenberg", tests, NULL, NULL);

@@ -30,6 +30,30 @@ static void dispatch_follows_the_table(void **state)
 	assert_true(fsm_time_in_state(&rec, 4.0) == 1.5);
 }
 
+/* A reset forgets everything: state, entry time, last transition, count. */
+static void reset_starts_afresh(void **state)
+{
+	struct fsm_record rec;
+
+	(void)state;
+	fsm_reset(&rec, OBP_SEARCH_OBJECT, 1.0);
+	fsm_dispatch(&obp_table, &rec, OBP_EV_OBJECT_SEEN, 2.0);
+	fsm_dispatch(&obp_table, &rec, OBP_EV_OBJECT_REACHED, 3.0);
+	assert_int_equal(rec.state, OBP_CHECK_FOR_GOAL);
+	assert_int_equal(rec.last_transition, 2);
+	assert_int_equal(rec.transition_count, 2);
+	fsm_reset(&rec, OBP_PUSH_OBJECT, 7.0);
+	assert_int_equal(rec.state, OBP_PUSH_OBJECT);
+	assert_true(rec.entered_s == 7.0);
+	assert_int_equal(rec.last_transition, FSM_NO_TRANSITION);
+	assert_int_equal(rec.transition_count, 0);
+	/* The last row of a table is found too. */
+	fsm_reset(&rec, OBP_MOVE_AROUND_OBJECT, 0.0);
+	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_OBJECT_LOST,
+				      1.0), OBP_TRANSITION_COUNT - 1);
+	assert_int_equal(rec.state, OBP_SEARCH_OBJECT);
+}
+
 static void unknown_event_changes_nothing(void **state)
 {
 	struct fsm_record rec;
@@ -61,7 +85,15 @@ static void names_are_bounded(void **state)
 	assert_string_equal(fsm_state_name(&guide_table, GUIDE_FOLLOW_OBJECT),
 			    "guide/follow-object");
 	assert_string_equal(fsm_state_name(&guide_table, 99), "?");
+	assert_string_equal(fsm_state_name(&guide_table, GUIDE_STATE_COUNT),
+			    "?");
+	assert_string_equal(fsm_state_name(&obp_table, OBP_STATE_COUNT - 1),
+			    "push/move-around-object");
 	assert_string_equal(fsm_event_name(&mode_table, 99), "?");
+	assert_string_equal(fsm_event_name(&obp_table, OBP_EVENT_COUNT), "?");
+	assert_string_equal(fsm_event_name(&obp_table, OBP_EV_TIMEOUT),
+			    "timeout");
+	assert_string_equal(fsm_state_name(&mode_table, MODE_GUIDE), "guide");
 }
 
 static void tables_are_well_formed(void **state)
@@ -117,6 +149,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(dispatch_follows_the_table),
+		cmocka_unit_test(reset_starts_afresh),
 		cmocka_unit_test(unknown_event_changes_nothing),
 		cmocka_unit_test(time_in_state_is_never_negative),
 		cmocka_unit_test(names_are_bounded),

@@ -97,6 +97,210 @@ static void sonar_sides_and_nearest(void **state)
 	assert_true(pc.sonar_side_min_m < 0.0f);
 }
 
+/* IR counts at or below ir_floor (30) are nothing; 4095 (and beyond) is
+ * full activation; in between the log scale puts sqrt(30 x 4095) = 350
+ * counts about half way. */
+static void ir_activation_scale(void **state)
+{
+	uint16_t ir[HAL_IR_COUNT] = { 30, 31, 350, 4095, 7, 0, 7, 7, 7 };
+
+	(void)state;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_true(pc.ir[0] == 0.0f);
+	assert_true(pc.ir[1] > 0.0f && pc.ir[1] < 0.01f);
+	assert_true(pc.ir[2] > 0.49f && pc.ir[2] < 0.51f);
+	assert_true(pc.ir[3] == 1.0f);
+	assert_true(pc.ir[5] == 0.0f);
+	/* A floor of 0 is taken as 1 count. */
+	p.ir_floor = 0;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_true(pc.ir[5] == 0.0f);
+	assert_true(pc.ir[0] > 0.39f && pc.ir[0] < 0.42f);
+	assert_true(pc.ir[3] == 1.0f);
+}
+
+/* Front contact: either front IR at or above ir_contact (2000). */
+static void front_contact_edges(void **state)
+{
+	uint16_t ir[HAL_IR_COUNT] = { 7, 7, 7, 1999, 7, 7, 7, 7, 7 };
+
+	(void)state;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_false(pc.front_contact);
+	ir[HAL_IR_FRONT_LEFT] = 2000;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_true(pc.front_contact);
+	ir[HAL_IR_FRONT_LEFT] = 7;
+	ir[HAL_IR_FRONT_RIGHT] = 2000;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_true(pc.front_contact);
+	/* The side sensors are not the front. */
+	ir[HAL_IR_FRONT_RIGHT] = 7;
+	ir[HAL_IR_LEFT_45] = 4000;
+	ir[HAL_IR_RIGHT_45] = 4000;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_false(pc.front_contact);
+}
+
+/* The object is reached at object_reached_frac (0.8) of the view: 8 of
+ * 10 pixels is, 7 is not. */
+static void object_reached_edge(void **state)
+{
+	(void)state;
+	h.frame.width_px = 10;
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 1, 8);
+	sense();
+	assert_true(pc.object.width_frac == 0.8f);
+	assert_true(pc.object_reached);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 1, 7);
+	sense();
+	assert_true(pc.object.visible);
+	assert_false(pc.object_reached);
+	/* A red blob that wide is not the object. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 0, 9);
+	sense();
+	assert_false(pc.object_reached);
+	assert_false(pc.object.visible);
+}
+
+/* Home is every red blob's span too; its bearing and width. */
+static void home_counts_whole(void **state)
+{
+	(void)state;
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 20, 29);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 40, 49);
+	sense();
+	assert_int_equal(pc.home.first_px, 20);
+	assert_int_equal(pc.home.last_px, 49);
+	assert_true(pc.home.width_frac == 30.0f / 128.0f);
+	/* Centre 34.5, image centre 63.5: 29 px of 60/128 deg left. */
+	assert_true(fabsf(pc.home.bearing_rad - 29.0f * 1.04719755f / 128.0f) <
+		    1e-5f);
+	assert_true(pc.goal_is_home);
+	assert_int_equal(pc.goal.first_px, 20);
+	/* Listed right to left, the span is the same. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 40, 49);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 20, 29);
+	sense();
+	assert_int_equal(pc.home.first_px, 20);
+	assert_int_equal(pc.home.last_px, 49);
+}
+
+/* Of two equally wide orange blobs the first listed is the guide; a wider
+ * later one wins. */
+static void guide_is_the_first_widest(void **state)
+{
+	(void)state;
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 10, 13);
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 100, 103);
+	sense();
+	assert_int_equal(pc.guide.first_px, 10);
+	assert_false(pc.goal_is_home);
+	assert_int_equal(pc.goal.first_px, 10);
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 60, 64);
+	sense();
+	assert_int_equal(pc.guide.first_px, 60);
+	h.frame.blob_count[HAL_COLOUR_ORANGE] = 200;
+	sense();
+	assert_int_equal(pc.guide.first_px, 60);
+}
+
+/* Something filling nearly half a turn of view is touching: distance 0. */
+static void huge_apparent_width_is_touching(void **state)
+{
+	(void)state;
+	h.frame.fov_rad = 3.1f;
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 0, 127);
+	sense();
+	assert_true(pc.object.distance_m == 0.0f);
+	h.frame.fov_rad = 2.9f;
+	sense();
+	assert_true(pc.object.distance_m > 0.0f);
+}
+
+/* The field of view must be in (0, 6.3) rad and the line wider than 0. */
+static void unusable_frames_see_nothing(void **state)
+{
+	static const float bad_fov[] = { 0.0f, -1.0f, 6.3f, 7.0f };
+	size_t i;
+
+	(void)state;
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 10, 20);
+	for (i = 0; i < sizeof(bad_fov) / sizeof(bad_fov[0]); i++) {
+		h.frame.fov_rad = bad_fov[i];
+		sense();
+		assert_false(pc.image_valid);
+		assert_false(pc.object.visible);
+	}
+	h.frame.fov_rad = 6.2f;
+	sense();
+	assert_true(pc.image_valid && pc.object.visible);
+	percept_update(&pc, &p, h.ir, no_echo, NULL, 0.0);
+	assert_false(pc.image_valid);
+}
+
+/* In the line of sight: a green blob over the goal's span, widened by
+ * los_margin_px (2) on each side, and nearer than the goal: a gap of one
+ * pixel between them is within the margin, two are not. */
+static void line_of_sight_margin(void **state)
+{
+	(void)state;
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 50, 59); /* about 5 m */
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 41, 48); /* 1 px gap */
+	sense();
+	assert_true(pc.robot_seen);
+	assert_true(pc.robot_in_line_of_sight);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 50, 59);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 40, 47); /* 2 px gap */
+	sense();
+	assert_true(pc.robot_seen);
+	assert_false(pc.robot_in_line_of_sight);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 50, 59);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 61, 68); /* 1 px gap */
+	sense();
+	assert_true(pc.robot_in_line_of_sight);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 50, 59);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 62, 69); /* 2 px gap */
+	sense();
+	assert_false(pc.robot_in_line_of_sight);
+	/* Over the goal but farther (a narrow blob): behind it. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_RED, 40, 79);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 56);
+	sense();
+	assert_false(pc.robot_in_line_of_sight);
+	/* No goal, no line of sight. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 70);
+	sense();
+	assert_true(pc.robot_seen);
+	assert_false(pc.robot_in_line_of_sight);
+	/* The thesis's rule: any robot seen with the goal. */
+	p.abandon_on_any_robot = 1;
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 100, 103);
+	sense();
+	assert_true(pc.robot_in_line_of_sight);
+}
+
+/* A failed sonar reads as no echo (< 0); 0 cm is a range. */
+static void sonar_zero_is_a_range(void **state)
+{
+	const int16_t sonar[HAL_SONAR_COUNT] = { 0, -1, -1, -1, -1 };
+
+	(void)state;
+	percept_update(&pc, &p, h.ir, sonar, &h.frame, 0.0);
+	assert_true(pc.sonar_left_m == 0.0f);
+	assert_true(pc.sonar_side_min_m == 0.0f);
+	assert_true(pc.sonar_front_m < 0.0f);
+	assert_true(pc.sonar_right_m < 0.0f);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -105,6 +309,15 @@ int main(void)
 		cmocka_unit_test_setup(goal_is_home_before_any_guide, setup),
 		cmocka_unit_test_setup(nearest_guide_is_the_widest, setup),
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
+		cmocka_unit_test_setup(ir_activation_scale, setup),
+		cmocka_unit_test_setup(front_contact_edges, setup),
+		cmocka_unit_test_setup(object_reached_edge, setup),
+		cmocka_unit_test_setup(home_counts_whole, setup),
+		cmocka_unit_test_setup(guide_is_the_first_widest, setup),
+		cmocka_unit_test_setup(huge_apparent_width_is_touching, setup),
+		cmocka_unit_test_setup(unusable_frames_see_nothing, setup),
+		cmocka_unit_test_setup(line_of_sight_margin, setup),
+		cmocka_unit_test_setup(sonar_zero_is_a_range, setup),
 	};
 
 	return cmocka_run_group_tests_name("perception", tests, NULL, NULL);

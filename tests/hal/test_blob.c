@@ -64,6 +64,126 @@ static void classifies_the_four_colours(void **state)
 	assert_int_equal(blob_classify_rgb(&params, 230, 230, 20), HAL_COLOUR_COUNT);
 }
 
+/*
+ * Each hue band (blob.h: red below 15 or from 330 degrees, orange 15..45,
+ * green 75..165, blue 190..260), at its first and last whole degree and
+ * one degree outside. The hue is computed in integers, truncated toward
+ * zero: with r = 255, b = 0, hue = 60 g / 255, so g = 63 is 14 degrees
+ * and g = 64 is 15; the other rows are worked out the same way.
+ */
+static void hue_bands_hold_at_their_edges(void **state)
+{
+	static const struct {
+		uint8_t r, g, b;
+		int hue;
+		int colour;
+	} px[] = {
+		{ 255, 0, 0, 0, HAL_COLOUR_RED },
+		{ 255, 63, 0, 14, HAL_COLOUR_RED },
+		{ 255, 64, 0, 15, HAL_COLOUR_ORANGE },
+		{ 255, 191, 0, 44, HAL_COLOUR_ORANGE },
+		{ 255, 192, 0, 45, HAL_COLOUR_COUNT },
+		{ 196, 255, 0, 74, HAL_COLOUR_COUNT },
+		{ 195, 255, 0, 75, HAL_COLOUR_GREEN },
+		{ 0, 255, 191, 164, HAL_COLOUR_GREEN },
+		{ 0, 255, 192, 165, HAL_COLOUR_COUNT },
+		{ 0, 217, 255, 189, HAL_COLOUR_COUNT },
+		{ 0, 216, 255, 190, HAL_COLOUR_BLUE },
+		{ 84, 0, 255, 259, HAL_COLOUR_BLUE },
+		{ 85, 0, 255, 260, HAL_COLOUR_COUNT },
+		{ 255, 0, 132, 329, HAL_COLOUR_COUNT },
+		{ 255, 0, 131, 330, HAL_COLOUR_RED },
+		{ 255, 0, 5, 359, HAL_COLOUR_RED },
+	};
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof(px) / sizeof(px[0]); i++) {
+		int c = blob_classify_rgb(&params, px[i].r, px[i].g, px[i].b);
+
+		if (c != px[i].colour)
+			fail_msg("rgb %u %u %u (hue %d): colour %d, expected %d",
+				 px[i].r, px[i].g, px[i].b, px[i].hue, c,
+				 px[i].colour);
+	}
+}
+
+/* Dark (value below min_value 60) or grey (saturation below
+ * min_saturation 90) pixels are background; at the limits they count. */
+static void value_and_saturation_limits(void **state)
+{
+	(void)state;
+	assert_int_equal(blob_classify_rgb(&params, 60, 0, 0), HAL_COLOUR_RED);
+	assert_int_equal(blob_classify_rgb(&params, 59, 0, 0),
+			 HAL_COLOUR_COUNT);
+	/* delta 90 of 255: saturation exactly 90. */
+	assert_int_equal(blob_classify_rgb(&params, 255, 165, 165),
+			 HAL_COLOUR_RED);
+	assert_int_equal(blob_classify_rgb(&params, 255, 166, 166),
+			 HAL_COLOUR_COUNT);
+	assert_int_equal(blob_classify_rgb(&params, 0, 0, 0),
+			 HAL_COLOUR_COUNT);
+	params.min_value = 0;
+	params.min_saturation = 0;
+	assert_int_equal(blob_classify_rgb(&params, 0, 0, 0),
+			 HAL_COLOUR_COUNT);
+	assert_int_equal(blob_classify_rgb(&params, 9, 9, 9),
+			 HAL_COLOUR_COUNT);
+}
+
+/* Runs of min_width_px (2) count, shorter ones are noise; gaps of
+ * max_gap_px (1) are bridged, wider ones split. */
+static void width_and_gap_limits(void **state)
+{
+	(void)state;
+	paint(10, 11, blue);
+	paint(20, 20, red);
+	paint(30, 33, green);
+	paint(36, 39, green);
+	segment();
+	assert_int_equal(frame.blob_count[HAL_COLOUR_BLUE], 1);
+	assert_int_equal(frame.blobs[HAL_COLOUR_BLUE][0].width_px, 2);
+	assert_int_equal(frame.blob_count[HAL_COLOUR_RED], 0);
+	assert_int_equal(frame.blob_count[HAL_COLOUR_GREEN], 2);
+	assert_int_equal(frame.blobs[HAL_COLOUR_GREEN][0].last_px, 33);
+	assert_int_equal(frame.blobs[HAL_COLOUR_GREEN][1].first_px, 36);
+	/* The centroid is the mean of the blob's own pixels, not the gap. */
+	setup(NULL);
+	paint(10, 12, orange);
+	paint(14, 20, orange);
+	segment();
+	assert_int_equal(frame.blob_count[HAL_COLOUR_ORANGE], 1);
+	assert_int_equal(frame.blobs[HAL_COLOUR_ORANGE][0].first_px, 10);
+	assert_int_equal(frame.blobs[HAL_COLOUR_ORANGE][0].last_px, 20);
+	assert_true(frame.blobs[HAL_COLOUR_ORANGE][0].centroid_px ==
+		    (10.0f + 11 + 12 + 14 + 15 + 16 + 17 + 18 + 19 + 20) / 10.0f);
+}
+
+/* When more blobs than HAL_CAMERA_MAX_BLOBS (8) come, a new one replaces
+ * the narrowest only if wider: of nine equal ones, the first eight stay. */
+static void equal_blobs_keep_the_first(void **state)
+{
+	int i;
+
+	(void)state;
+	for (i = 0; i < 9; i++)
+		paint(3 + 6 * i, 5 + 6 * i, blue);
+	segment();
+	assert_int_equal(frame.blob_count[HAL_COLOUR_BLUE], 8);
+	for (i = 0; i < 8; i++)
+		assert_int_equal(frame.blobs[HAL_COLOUR_BLUE][i].first_px,
+				 3 + 6 * i);
+	/* A wider ninth replaces the narrowest (the third here). */
+	setup(NULL);
+	for (i = 0; i < 9; i++)
+		paint(3 + 6 * i, (i == 2 ? 4 : 5) + 6 * i + (i == 8), blue);
+	segment();
+	assert_int_equal(frame.blob_count[HAL_COLOUR_BLUE], 8);
+	assert_int_equal(frame.blobs[HAL_COLOUR_BLUE][2].first_px, 21);
+	assert_int_equal(frame.blobs[HAL_COLOUR_BLUE][7].first_px, 51);
+	assert_int_equal(frame.blobs[HAL_COLOUR_BLUE][7].width_px, 4);
+}
+
 static void one_blob_per_colour_with_span_and_centroid(void **state)
 {
 	(void)state;
@@ -194,6 +314,10 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup(classifies_the_four_colours, setup),
+		cmocka_unit_test_setup(hue_bands_hold_at_their_edges, setup),
+		cmocka_unit_test_setup(value_and_saturation_limits, setup),
+		cmocka_unit_test_setup(width_and_gap_limits, setup),
+		cmocka_unit_test_setup(equal_blobs_keep_the_first, setup),
 		cmocka_unit_test_setup(one_blob_per_colour_with_span_and_centroid,
 				       setup),
 		cmocka_unit_test_setup(partial_blobs_at_the_edges, setup),

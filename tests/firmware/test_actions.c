@@ -1,0 +1,425 @@
+/*
+ * test_actions.c - what each state of Push and Guide Mode does with the
+ * wheels and the shell (docs/firmware.md, the "Actions" paragraphs), with
+ * the default parameters: cruise and push 440, turns 350, a guide's turn
+ * 150, steering 500 PWM per radian. In open space the IR read ambient, so
+ * obstacle avoidance adds nothing unless a test puts something near.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include "rig.h"
+
+static struct rig r;
+
+static int setup(void **state)
+{
+	(void)state;
+	rig_init(&r);
+	return 0;
+}
+
+static void wheels(int left, int right)
+{
+	if (r.hal.left_pwm != left || r.hal.right_pwm != right)
+		fail_msg("wheels %d %d, expected %d %d", r.hal.left_pwm,
+			 r.hal.right_pwm, left, right);
+}
+
+static void wheels_near(int left, int right)
+{
+	if (r.hal.left_pwm < left - 1 || r.hal.left_pwm > left + 1 ||
+	    r.hal.right_pwm < right - 1 || r.hal.right_pwm > right + 1)
+		fail_msg("wheels %d %d, expected %d %d (+-1)", r.hal.left_pwm,
+			 r.hal.right_pwm, left, right);
+}
+
+/* A blob centred in the 128 px image (bearing exactly 0), n px wide. */
+static void centred_blob(enum hal_colour c, int n)
+{
+	fake_hal_add_blob(&r.hal, c, (uint16_t)(64 - n / 2),
+			  (uint16_t)(63 + n / 2));
+}
+
+/* ---- Push Mode ----------------------------------------------------- */
+
+static void search_walks_straight_at_cruise(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_SEARCH_OBJECT);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+}
+
+/* Full speed while the object is small, slower as it fills the view
+ * (1.2 - share of the view, times cruise), a third of cruise at most. */
+static void approach_slows_down_near_the_object(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	centred_blob(HAL_COLOUR_BLUE, 20);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	fake_hal_clear_blobs(&r.hal);
+	centred_blob(HAL_COLOUR_BLUE, 80); /* 0.625 of the view */
+	rig_step(&r, 0.05);
+	wheels_near(253, 253);
+	r.fw.params.object_reached_frac = 1.5f; /* never reached */
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 0, 127);
+	rig_step(&r, 0.05);
+	wheels_near(145, 145);
+}
+
+/* Far off it avoids obstacles; once the object covers 0.3 of the view it
+ * no longer does: what the IR sees is the object. */
+static void approach_avoids_only_while_the_object_is_small(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	r.hal.ir[HAL_IR_LEFT_45] = 1500;
+	centred_blob(HAL_COLOUR_BLUE, 20);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.left_pwm > r.hal.right_pwm + 100);
+	fake_hal_clear_blobs(&r.hal);
+	centred_blob(HAL_COLOUR_BLUE, 40);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.hal.left_pwm, r.hal.right_pwm);
+	/* Exactly 0.3 of a 20 px line, centred: no longer avoiding. */
+	r.hal.frame.width_px = 20;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 7, 12);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.hal.left_pwm, r.hal.right_pwm);
+}
+
+/* Out of view, it turns toward where the object was last seen: left when
+ * it has never been seen, right after seeing it on the right. */
+static void approach_turns_toward_the_last_sighting(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, -0.3f, 0.45f, 3.0f);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.left_pwm > r.hal.right_pwm);
+	fake_hal_clear_blobs(&r.hal);
+	rig_step(&r, 0.05);
+	wheels(350, -350);
+}
+
+static void check_for_goal_turns_left_on_the_spot(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+}
+
+/* Pushing drives into the object at push_pwm without avoiding it. */
+static void push_drives_into_the_object(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	centred_blob(HAL_COLOUR_BLUE, 110);
+	rig_touch_front(&r);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	r.fw.params.push_pwm = 300;
+	rig_step(&r, 0.05);
+	wheels(300, 300);
+	fake_hal_clear_blobs(&r.hal);
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+}
+
+/* Move Around: backs off for move_around_backoff_s (1 s), then circles
+ * with the object move_around_bearing_rad (0.4) off-centre, and turns away
+ * while the object is wider than move_around_max_frac (0.7). */
+static void move_around_backs_off_then_circles(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_MOVE_AROUND_OBJECT);
+	centred_blob(HAL_COLOUR_BLUE, 40);
+	rig_at(&r, 0.95);
+	wheels(-440, -440);
+	rig_at(&r, 1.0);
+	/* circle_dir +1 (the rig's): steer to bearing -0.4: 440 -+ 200. */
+	wheels(640, 240);
+	fake_hal_clear_blobs(&r.hal);
+	centred_blob(HAL_COLOUR_BLUE, 100);
+	rig_at(&r, 1.05);
+	wheels(350, -350);
+	/* Exactly 0.7 of a 10 px line is not wider. */
+	r.hal.frame.width_px = 10;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 1, 7);
+	rig_at(&r, 1.1);
+	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm > 0);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 1.15);
+	wheels(-350, 350);
+}
+
+/* The tick that enters a state already does that state's action. */
+static void a_new_state_acts_at_once(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	centred_blob(HAL_COLOUR_BLUE, 110);
+	rig_touch_front(&r);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 0, 5);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_MOVE_AROUND_OBJECT);
+	wheels(-440, -440);
+}
+
+/* The side it circles is drawn on entry: both sides happen. */
+static void move_around_side_is_drawn(void **state)
+{
+	int left = 0, right = 0, i;
+
+	(void)state;
+	for (i = 0; i < 16; i++) {
+		rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+		fake_hal_clear_blobs(&r.hal);
+		fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 0, 10);
+		rig_step(&r, 0.05);
+		assert_int_equal(r.fw.obp.rec.state, OBP_MOVE_AROUND_OBJECT);
+		left += r.fw.obp.circle_dir == 1;
+		right += r.fw.obp.circle_dir == -1;
+	}
+	assert_int_equal(left + right, 16);
+	assert_true(left > 0 && right > 0);
+}
+
+/* A record out of range stops the wheels (and the shell stays green). */
+static void unknown_state_stops(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_SEARCH_OBJECT);
+	rig_step(&r, 0.05);
+	r.fw.obp.rec.state = OBP_STATE_COUNT;
+	rig_step(&r, 0.05);
+	wheels(0, 0);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_step(&r, 0.05);
+	r.fw.guide.rec.state = GUIDE_STATE_COUNT;
+	rig_step(&r, 0.05);
+	wheels(0, 0);
+	r.fw.mode.rec.state = MODE_STATE_COUNT;
+	r.hal.left_pwm = 7;
+	rig_step(&r, 0.05);
+	wheels(0, 0);
+	assert_string_equal(fw_state_name(&r.fw), "?");
+}
+
+/* ---- Guide Mode ---------------------------------------------------- */
+
+static void explore_for_object_walks_straight(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+}
+
+/* Unlike Push Mode's, Guide Mode's approach keeps cruise speed. */
+static void guide_approach_keeps_its_speed(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_OBJECT);
+	centred_blob(HAL_COLOUR_BLUE, 80);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	/* Avoiding while small, not once 0.3 of the view. */
+	r.hal.ir[HAL_IR_RIGHT_45] = 1500;
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	fake_hal_clear_blobs(&r.hal);
+	centred_blob(HAL_COLOUR_BLUE, 20);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.right_pwm > r.hal.left_pwm + 100);
+	r.hal.frame.width_px = 20;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 7, 12);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+}
+
+static void guide_approach_turns_toward_the_last_sighting(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_OBJECT);
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, -0.3f, 0.45f, 3.0f);
+	rig_step(&r, 0.05);
+	fake_hal_clear_blobs(&r.hal);
+	rig_step(&r, 0.05);
+	wheels(350, -350);
+}
+
+static void guide_check_turns_left_on_the_spot(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_CHECK_HOME_OBJECT);
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+}
+
+/* Entered from the object, Explore for Home or a guide first turns on the
+ * spot for half a turn (0.5 x 2.7 s), then walks: straight with
+ * follow_share 0, along a wall with follow_share 1. */
+static void explore_for_goal_turns_away_then_walks(void **state)
+{
+	double t0 = (double)r.fw.params.scan_duration_s;
+
+	(void)state;
+	r.fw.params.follow_share = 0.0f;
+	rig_put_guide(&r, GUIDE_CHECK_HOME_OBJECT);
+	rig_at(&r, t0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_GOAL);
+	assert_true(r.hal.left_pwm == -r.hal.right_pwm &&
+		    (r.hal.right_pwm == 350 || r.hal.right_pwm == -350));
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	rig_at(&r, t0 + 1.3);
+	assert_true(r.hal.left_pwm == -r.hal.right_pwm &&
+		    r.hal.right_pwm != 0);
+	rig_at(&r, t0 + 1.4);
+	wheels(440, 440);
+}
+
+/* Following the left (or right) wall, none in sight: an arc toward it at
+ * half cruise, follow_turn_rad (0.6) off: 220 -+ 300. */
+static void explore_for_goal_follows_a_wall(void **state)
+{
+	double t0 = (double)r.fw.params.scan_duration_s;
+	int i, seen_left = 0, seen_right = 0;
+
+	(void)state;
+	r.fw.params.follow_share = 1.0f;
+	for (i = 0; i < 12; i++) {
+		double start = r.hal.time_s;
+
+		rig_put_guide(&r, GUIDE_CHECK_HOME_OBJECT);
+		rig_at(&r, start + t0);
+		assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_GOAL);
+		assert_true(r.hal.left_pwm == -r.hal.right_pwm);
+		rig_at(&r, start + t0 + 1.4);
+		if (r.fw.guide.walk.wall_side > 0) {
+			wheels(-80, 520);
+			seen_left++;
+		} else {
+			assert_int_equal(r.fw.guide.walk.wall_side, -1);
+			wheels(520, -80);
+			seen_right++;
+		}
+	}
+	assert_true(seen_left > 0 && seen_right > 0);
+}
+
+/* Approaching the goal: steer at it with avoidance, veering toward the
+ * middle of a corridor; with the goal out of view, wait. */
+static void approach_goal_steers_to_the_goal(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	centred_blob(HAL_COLOUR_RED, 6);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	/* Left wall 1 m, right 2 m: -0.1 rad toward the middle. */
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 100;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 200;
+	rig_step(&r, 0.05);
+	wheels_near(490, 390);
+	fake_hal_clear_blobs(&r.hal);
+	rig_step(&r, 0.05);
+	wheels(0, 0);
+}
+
+/* Light Color & Turn: orange, turning slowly (wait_turn_pwm, 150); the
+ * side is drawn on entry. */
+static void light_and_turn_turns_slowly_in_orange(void **state)
+{
+	int left = 0, right = 0, i;
+
+	(void)state;
+	rig_put_guide(&r, GUIDE_LIGHT_AND_TURN);
+	rig_step(&r, 0.05);
+	wheels(-150, 150);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	assert_true(fw_is_guide(&r.fw));
+	for (i = 0; i < 16; i++) {
+		rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+		fake_hal_clear_blobs(&r.hal);
+		fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.0f, 0.5f, 3.0f);
+		rig_step(&r, 0.05);
+		assert_int_equal(r.fw.guide.rec.state, GUIDE_LIGHT_AND_TURN);
+		left += r.hal.right_pwm == 150 && r.hal.left_pwm == -150;
+		right += r.hal.right_pwm == -150 && r.hal.left_pwm == 150;
+	}
+	assert_int_equal(left + right, 16);
+	assert_true(left > 0 && right > 0);
+}
+
+/* Follow Object & Wait: orange, turning on the spot to keep the object
+ * centred; still while it is out of view. */
+static void follow_object_turns_on_the_spot(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, -0.2f, 0.45f, 3.0f);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm == -r.hal.left_pwm);
+	assert_true(r.hal.left_pwm >= 90 && r.hal.left_pwm <= 110);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	fake_hal_clear_blobs(&r.hal);
+	rig_step(&r, 0.05);
+	wheels(0, 0);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test_setup(search_walks_straight_at_cruise, setup),
+		cmocka_unit_test_setup(approach_slows_down_near_the_object,
+				       setup),
+		cmocka_unit_test_setup(
+			approach_avoids_only_while_the_object_is_small, setup),
+		cmocka_unit_test_setup(approach_turns_toward_the_last_sighting,
+				       setup),
+		cmocka_unit_test_setup(check_for_goal_turns_left_on_the_spot,
+				       setup),
+		cmocka_unit_test_setup(push_drives_into_the_object, setup),
+		cmocka_unit_test_setup(move_around_backs_off_then_circles,
+				       setup),
+		cmocka_unit_test_setup(move_around_side_is_drawn, setup),
+		cmocka_unit_test_setup(a_new_state_acts_at_once, setup),
+		cmocka_unit_test_setup(unknown_state_stops, setup),
+		cmocka_unit_test_setup(explore_for_object_walks_straight, setup),
+		cmocka_unit_test_setup(guide_approach_keeps_its_speed, setup),
+		cmocka_unit_test_setup(
+			guide_approach_turns_toward_the_last_sighting, setup),
+		cmocka_unit_test_setup(guide_check_turns_left_on_the_spot,
+				       setup),
+		cmocka_unit_test_setup(explore_for_goal_turns_away_then_walks,
+				       setup),
+		cmocka_unit_test_setup(explore_for_goal_follows_a_wall, setup),
+		cmocka_unit_test_setup(approach_goal_steers_to_the_goal, setup),
+		cmocka_unit_test_setup(light_and_turn_turns_slowly_in_orange,
+				       setup),
+		cmocka_unit_test_setup(follow_object_turns_on_the_spot, setup),
+	};
+
+	return cmocka_run_group_tests_name("actions", tests, NULL, NULL);
+}
