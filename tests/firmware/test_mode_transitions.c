@@ -128,6 +128,47 @@ static void pusher_that_finds_nothing_turns_explorer(void **state)
 	assert_string_equal(fw_state_name(&r.fw), "guide/explore-for-object");
 }
 
+/* Push Mode starts afresh when the first turn chooses it: its clocks
+ * (the search's time limit, the object's last sighting) start then. */
+static void push_mode_starts_when_chosen(void **state)
+{
+	(void)state;
+	rig_at(&r, 1.0);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 5, 12);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 40, 44);
+	rig_at(&r, 2.0);
+	expect(MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_BOTH, MODE_PUSH);
+	assert_true(r.fw.obp.rec.entered_s == 2.0);
+	fake_hal_clear_blobs(&r.hal);
+	/* It saw the object at 2 s: approaching, lost only after 4 s. */
+	rig_at(&r, 2.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_SEARCH_OBJECT);
+	r.fw.obp.rec.state = OBP_APPROACH_OBJECT;
+	rig_at(&r, 4.0);
+	assert_int_equal(r.fw.obp.rec.state, OBP_APPROACH_OBJECT);
+	r.fw.obp.rec.state = OBP_SEARCH_OBJECT;
+	rig_at(&r, 182.0);
+	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
+	rig_at(&r, 182.05);
+	expect(MODE_PUSH, MODE_EV_SEARCH_GAVE_UP, MODE_GUIDE);
+}
+
+/* Guide Mode too: chosen at 2.7 s, its object clock starts then. */
+static void guide_mode_starts_when_chosen(void **state)
+{
+	double t0 = (double)r.fw.params.scan_duration_s;
+
+	(void)state;
+	rig_at(&r, t0);
+	expect(MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_NEITHER, MODE_GUIDE);
+	assert_true(r.fw.guide.rec.entered_s == t0);
+	r.fw.guide.rec.state = GUIDE_APPROACH_OBJECT;
+	rig_at(&r, t0 + 2.0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_OBJECT);
+	rig_at(&r, t0 + 2.05);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+}
+
 /* search_timeout_s = 0 means never. */
 static void pushers_can_search_forever(void **state)
 {
@@ -159,6 +200,8 @@ int main(void)
 		cmocka_unit_test_setup(pusher_that_finds_nothing_turns_explorer,
 				       setup),
 		cmocka_unit_test_setup(pushers_can_search_forever, setup),
+		cmocka_unit_test_setup(push_mode_starts_when_chosen, setup),
+		cmocka_unit_test_setup(guide_mode_starts_when_chosen, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

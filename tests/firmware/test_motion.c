@@ -111,6 +111,52 @@ static void front_sonar_blocks_the_way(void **state)
 	assert_true(walk.turn_dir != 0);
 }
 
+/* Exactly at walk_wall_m is not yet blocked (50 cm reads as exactly
+ * 0.5 m), for the random walk and for wall following alike. */
+static void wall_distance_edge(void **state)
+{
+	(void)state;
+	p.walk_wall_m = 0.5f;
+	sonar[HAL_SONAR_FRONT] = 50;
+	sense(0.05);
+	motion_random_walk(&walk, &rng, &p, &pc, &cmd);
+	assert_int_equal(walk.turn_dir, 0);
+	walk.wall_side = 1;
+	sonar[HAL_SONAR_LEFT_90] = 50;
+	sense(0.05);
+	motion_wall_follow(&walk, &p, &pc, &cmd);
+	assert_int_equal(cmd.left_pwm, 440);
+	assert_int_equal(cmd.right_pwm, 440);
+	sonar[HAL_SONAR_FRONT] = 49;
+	sense(0.1);
+	motion_wall_follow(&walk, &p, &pc, &cmd);
+	assert_true(turning_right());
+}
+
+/* A phase ends at its end time exactly: a straight run turns, a turn
+ * goes straight again. */
+static void phases_end_on_time(void **state)
+{
+	(void)state;
+	walk.turn_dir = 0;
+	walk.phase_end_s = 1.0;
+	sense(0.95);
+	motion_random_walk(&walk, &rng, &p, &pc, &cmd);
+	assert_int_equal(walk.turn_dir, 0);
+	sense(1.0);
+	motion_random_walk(&walk, &rng, &p, &pc, &cmd);
+	assert_true(walk.turn_dir != 0);
+	walk.phase_end_s = 2.0;
+	sense(1.95);
+	motion_random_walk(&walk, &rng, &p, &pc, &cmd);
+	assert_true(walk.turn_dir != 0);
+	sense(2.0);
+	motion_random_walk(&walk, &rng, &p, &pc, &cmd);
+	assert_int_equal(walk.turn_dir, 0);
+	assert_int_equal(cmd.left_pwm, 440);
+	assert_true(walk.phase_end_s >= 12.0 && walk.phase_end_s < 32.0);
+}
+
 /* Touching more on one side: turn away from it, whatever the sonars. */
 static void contact_turns_away_from_the_nearer_side(void **state)
 {
@@ -302,6 +348,8 @@ int main(void)
 		cmocka_unit_test_setup(random_walk_alternates_straight_and_turns,
 				       setup),
 		cmocka_unit_test_setup(front_sonar_blocks_the_way, setup),
+		cmocka_unit_test_setup(wall_distance_edge, setup),
+		cmocka_unit_test_setup(phases_end_on_time, setup),
 		cmocka_unit_test_setup(contact_turns_away_from_the_nearer_side,
 				       setup),
 		cmocka_unit_test_setup(wall_ahead_turns_toward_room, setup),

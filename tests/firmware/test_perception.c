@@ -212,7 +212,7 @@ static void guide_is_the_first_widest(void **state)
 static void huge_apparent_width_is_touching(void **state)
 {
 	(void)state;
-	h.frame.fov_rad = 3.1f;
+	h.frame.fov_rad = 3.0f; /* the whole line: half of it 1.5 rad */
 	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 0, 127);
 	sense();
 	assert_true(pc.object.distance_m == 0.0f);
@@ -291,7 +291,7 @@ static void line_of_sight_margin(void **state)
 /* A failed sonar reads as no echo (< 0); 0 cm is a range. */
 static void sonar_zero_is_a_range(void **state)
 {
-	const int16_t sonar[HAL_SONAR_COUNT] = { 0, -1, -1, -1, -1 };
+	const int16_t sonar[HAL_SONAR_COUNT] = { 0, 50, -1, -1, -1 };
 
 	(void)state;
 	percept_update(&pc, &p, h.ir, sonar, &h.frame, 0.0);

@@ -161,6 +161,21 @@ static void width_and_gap_limits(void **state)
 
 /* When more blobs than HAL_CAMERA_MAX_BLOBS (8) come, a new one replaces
  * the narrowest only if wider: of nine equal ones, the first eight stay. */
+/* The frame is overwritten whole: blobs past the counts are zero. */
+static void unused_blobs_are_zero(void **state)
+{
+	int c, i;
+
+	(void)state;
+	paint(10, 14, red);
+	segment();
+	for (c = 0; c < HAL_COLOUR_COUNT; c++)
+		for (i = frame.blob_count[c]; i < HAL_CAMERA_MAX_BLOBS; i++) {
+			assert_int_equal(frame.blobs[c][i].width_px, 0);
+			assert_int_equal(frame.blobs[c][i].first_px, 0);
+		}
+}
+
 static void equal_blobs_keep_the_first(void **state)
 {
 	int i;
@@ -318,6 +333,7 @@ int main(void)
 		cmocka_unit_test_setup(value_and_saturation_limits, setup),
 		cmocka_unit_test_setup(width_and_gap_limits, setup),
 		cmocka_unit_test_setup(equal_blobs_keep_the_first, setup),
+		cmocka_unit_test_setup(unused_blobs_are_zero, setup),
 		cmocka_unit_test_setup(one_blob_per_colour_with_span_and_centroid,
 				       setup),
 		cmocka_unit_test_setup(partial_blobs_at_the_edges, setup),
