@@ -43,13 +43,28 @@ add_subdirectory(hal)
 add_subdirectory(firmware)
 
 if(KHEPERA_PLATFORM STREQUAL "sil")
+  # Every C file follows .clang-format (clang-format 14, make deps installs it).
+  find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+  add_test(NAME c_files_follow_clang_format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+  set_tests_properties(c_files_follow_clang_format PROPERTIES LABELS no-sanitize)
+  # cppcheck over firmware/, hal/ and sil/: warnings, portability and
+  # performance; a finding fails the test (suppress inline, saying why).
+  find_program(CPPCHECK cppcheck REQUIRED)
+  add_test(NAME cppcheck_is_clean
+           COMMAND ${CPPCHECK} --quiet --error-exitcode=1 --inline-suppr
+                   --enable=warning,portability,performance
+                   -I ${PROJECT_SOURCE_DIR}/firmware/interface
+                   -I ${PROJECT_SOURCE_DIR}/hal -I ${PROJECT_SOURCE_DIR}/sil
+                   ${PROJECT_SOURCE_DIR}/firmware ${PROJECT_SOURCE_DIR}/hal
+                   ${PROJECT_SOURCE_DIR}/sil)
+  set_tests_properties(cppcheck_is_clean PROPERTIES LABELS no-sanitize)
+  # No if(EXISTS): a renamed folder must fail the build, not drop its tests.
   foreach(part scenario world camera bus report run)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sil/${part}/CMakeLists.txt)
-      add_subdirectory(sil/${part})
-    endif()
+    add_subdirectory(sil/${part})
   endforeach()
 elseif(KHEPERA_PLATFORM STREQUAL "korebot")
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/korebot/CMakeLists.txt)
-    add_subdirectory(korebot)
-  endif()
+  add_subdirectory(korebot)
 endif()

@@ -97,8 +97,8 @@ int fsm_dispatch(const struct fsm_table *table, struct fsm_record *rec,
  * is the record inside ctx. A state out of range does nothing but stop the
  * wheels.
  */
-void fsm_step(const struct fsm_table *table, struct fsm_record *rec,
-	      void *ctx, const struct fsm_io *io);
+void fsm_step(const struct fsm_table *table, struct fsm_record *rec, void *ctx,
+	      const struct fsm_io *io);
 
 /* Seconds spent in the current state at time now_s (never negative). */
 double fsm_time_in_state(const struct fsm_record *rec, double now_s);

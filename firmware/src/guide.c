@@ -26,7 +26,9 @@ static const char *const guide_event_names[] = {
 	[GUIDE_EV_TIMEOUT] = "timeout",
 };
 
-/* docs/firmware.md, "Guide Mode": one line per row there. */
+/* docs/firmware.md, "Guide Mode": one row a line, as
+ * there (and as mutate.py reads them). */
+/* clang-format off */
 static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_EXPLORE_FOR_OBJECT, GUIDE_EV_OBJECT_SEEN, GUIDE_APPROACH_OBJECT },
 	{ GUIDE_APPROACH_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_EXPLORE_FOR_OBJECT },
@@ -44,6 +46,7 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_LIGHT_AND_TURN },
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE },
 };
+/* clang-format on */
 
 static int object_lost(const struct guide_ctx *ctx, const struct fsm_io *io)
 {
@@ -83,8 +86,8 @@ static void explore_entry(void *c, const struct fsm_io *io)
 	motion_walk_reset(&ctx->walk, io->rng, io->p, now_s);
 	/* Leave the object (or the abandoned goal) behind first. */
 	ctx->walk.turn_dir = fw_rng_sign(io->rng);
-	ctx->walk.phase_end_s = now_s + LEAVE_TURN_SHARE *
-						io->p->scan_duration_s;
+	ctx->walk.phase_end_s = now_s +
+				LEAVE_TURN_SHARE * io->p->scan_duration_s;
 	ctx->walk.wall_side = 0;
 }
 
@@ -110,9 +113,9 @@ static int goal_within_spacing(const struct fw_params *p,
 			       const struct percept *pc)
 {
 	return pc->goal.visible &&
-	       pc->goal.distance_m <= (pc->goal_is_home ?
-				       p->guide_spacing_home_m :
-				       p->guide_spacing_m);
+	       pc->goal.distance_m <=
+		       (pc->goal_is_home ? p->guide_spacing_home_m :
+					   p->guide_spacing_m);
 }
 
 static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
@@ -124,7 +127,8 @@ static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
 	if (io->pc->goal.visible)
 		return GUIDE_EV_GOAL_SEEN;
 	return in_state(c, io) > io->p->explore_goal_timeout_s ?
-		       GUIDE_EV_TIMEOUT : FSM_NO_EVENT;
+		       GUIDE_EV_TIMEOUT :
+		       FSM_NO_EVENT;
 }
 
 static void explore_goal_act(void *c, const struct fsm_io *io)
@@ -134,7 +138,8 @@ static void explore_goal_act(void *c, const struct fsm_io *io)
 	/* Some explorers walk back along a wall (after the half turn away
 	 * from the object), the others wander. */
 	if (ctx->walk.wall_side != 0 &&
-	    !(ctx->walk.turn_dir != 0 && io->pc->now_s < ctx->walk.phase_end_s)) {
+	    !(ctx->walk.turn_dir != 0 &&
+	      io->pc->now_s < ctx->walk.phase_end_s)) {
 		ctx->walk.turn_dir = 0;
 		motion_wall_follow(&ctx->walk, io->p, io->pc, io->cmd);
 		return;
@@ -153,7 +158,8 @@ static uint8_t approach_object_event(const void *c, const struct fsm_io *io)
 	if (object_lost(ctx, io))
 		return GUIDE_EV_OBJECT_LOST;
 	return in_state(ctx, io) > io->p->approach_timeout_s ?
-		       GUIDE_EV_TIMEOUT : FSM_NO_EVENT;
+		       GUIDE_EV_TIMEOUT :
+		       FSM_NO_EVENT;
 }
 
 static void approach_object_act(void *c, const struct fsm_io *io)
@@ -328,10 +334,9 @@ FSM_STATIC_CHECK(guide_transitions_counted,
 		 FSM_COUNT_OF(guide_transitions) == GUIDE_TRANSITION_COUNT);
 
 const struct fsm_table guide_table = {
-	"guide",
-	guide_transitions, GUIDE_TRANSITION_COUNT,
-	guide_states, GUIDE_STATE_COUNT,
-	guide_event_names, GUIDE_EVENT_COUNT,
+	"guide",           guide_transitions, GUIDE_TRANSITION_COUNT,
+	guide_states,      GUIDE_STATE_COUNT, guide_event_names,
+	GUIDE_EVENT_COUNT,
 };
 
 void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
@@ -348,8 +353,7 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 
 enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 			      const struct fw_params *p,
-			      const struct percept *pc,
-			      struct fw_command *cmd)
+			      const struct percept *pc, struct fw_command *cmd)
 {
 	const struct fsm_io io = { rng, p, pc, cmd };
 

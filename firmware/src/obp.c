@@ -25,7 +25,9 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_TIMEOUT] = "timeout",
 };
 
-/* docs/firmware.md, "Push Mode": one line per row there. */
+/* docs/firmware.md, "Push Mode": one row a line, as
+ * there (and as mutate.py reads them). */
+/* clang-format off */
 static const struct fsm_transition obp_transitions[] = {
 	{ OBP_SEARCH_OBJECT, OBP_EV_OBJECT_SEEN, OBP_APPROACH_OBJECT },
 	{ OBP_APPROACH_OBJECT, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT },
@@ -40,6 +42,7 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_TIMEOUT, OBP_APPROACH_OBJECT },
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT },
 };
+/* clang-format on */
 
 /* Time since the object was last in view is over the limit. */
 static int object_lost(const struct obp_ctx *ctx, const struct fsm_io *io)
@@ -53,8 +56,7 @@ static double in_state(const struct obp_ctx *ctx, const struct fsm_io *io)
 }
 
 /* Turn toward where the object was last seen. */
-static void look_for_object(const struct obp_ctx *ctx,
-			    const struct fsm_io *io)
+static void look_for_object(const struct obp_ctx *ctx, const struct fsm_io *io)
 {
 	motion_turn(ctx->object_bearing >= 0.0f ? 1 : -1, io->p->turn_pwm,
 		    io->cmd);
@@ -92,8 +94,9 @@ static uint8_t approach_event(const void *c, const struct fsm_io *io)
 		return OBP_EV_OBJECT_REACHED;
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
-	return in_state(ctx, io) > io->p->approach_timeout_s ? OBP_EV_TIMEOUT :
-							       FSM_NO_EVENT;
+	return in_state(ctx, io) > io->p->approach_timeout_s ?
+		       OBP_EV_TIMEOUT :
+		       FSM_NO_EVENT;
 }
 
 /* Full speed while the object is small, down to a third up close. */
@@ -132,7 +135,8 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	if (io->pc->goal.visible)
 		return OBP_EV_GOAL_VISIBLE;
 	return in_state(c, io) >= io->p->scan_duration_s ?
-		       OBP_EV_GOAL_OCCLUDED : FSM_NO_EVENT;
+		       OBP_EV_GOAL_OCCLUDED :
+		       FSM_NO_EVENT;
 }
 
 static void check_act(void *c, const struct fsm_io *io)
@@ -215,7 +219,8 @@ static void move_around_act(void *c, const struct fsm_io *io)
 	}
 	motion_steer(p, pc,
 		     pc->object.bearing_rad -
-			     (float)ctx->circle_dir * p->move_around_bearing_rad,
+			     (float)ctx->circle_dir *
+				     p->move_around_bearing_rad,
 		     p->cruise_pwm, 1, io->cmd);
 }
 
@@ -257,10 +262,8 @@ FSM_STATIC_CHECK(obp_transitions_counted,
 		 FSM_COUNT_OF(obp_transitions) == OBP_TRANSITION_COUNT);
 
 const struct fsm_table obp_table = {
-	"obp",
-	obp_transitions, OBP_TRANSITION_COUNT,
-	obp_states, OBP_STATE_COUNT,
-	obp_event_names, OBP_EVENT_COUNT,
+	"obp",           obp_transitions, OBP_TRANSITION_COUNT, obp_states,
+	OBP_STATE_COUNT, obp_event_names, OBP_EVENT_COUNT,
 };
 
 void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,

@@ -80,10 +80,11 @@ void rig_expect_transition(const struct fsm_table *t,
 			 fsm_state_name(t, from), fsm_event_name(t, event));
 	if (rec->last_transition != (int16_t)i || rec->state != to)
 		fail_msg("%s: expected %s --%s--> %s, but the robot is in %s "
-			 "(last transition %d, the table's row %d)", t->name,
-			 fsm_state_name(t, from), fsm_event_name(t, event),
-			 fsm_state_name(t, to), fsm_state_name(t, rec->state),
-			 rec->last_transition, (int)i);
+			 "(last transition %d, the table's row %d)",
+			 t->name, fsm_state_name(t, from),
+			 fsm_event_name(t, event), fsm_state_name(t, to),
+			 fsm_state_name(t, rec->state), rec->last_transition,
+			 (int)i);
 	covered[i] = 1;
 }
 
@@ -92,8 +93,9 @@ void rig_expect_stay(const struct fsm_table *t, const struct fsm_record *rec,
 {
 	if (rec->state != state || rec->transition_count != before)
 		fail_msg("%s: expected to stay in %s, but the robot is in %s "
-			 "after %u transitions", t->name,
-			 fsm_state_name(t, state), fsm_state_name(t, rec->state),
+			 "after %u transitions",
+			 t->name, fsm_state_name(t, state),
+			 fsm_state_name(t, rec->state),
 			 (unsigned)(rec->transition_count - before));
 }
 

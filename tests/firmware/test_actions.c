@@ -292,8 +292,7 @@ static void explore_for_goal_turns_away_then_walks(void **state)
 		    (r.hal.right_pwm == 350 || r.hal.right_pwm == -350));
 	assert_int_equal(r.fw.guide.walk.wall_side, 0);
 	rig_at(&r, t0 + 1.3);
-	assert_true(r.hal.left_pwm == -r.hal.right_pwm &&
-		    r.hal.right_pwm != 0);
+	assert_true(r.hal.left_pwm == -r.hal.right_pwm && r.hal.right_pwm != 0);
 	rig_at(&r, t0 + 1.4);
 	wheels(440, 440);
 }

@@ -180,7 +180,8 @@ static void wall_ahead_turns_toward_room(void **state)
 {
 	static const int16_t sides[][2] = {
 		/* left, right: which way */
-		{ 300, 100 }, { -1, 300 }, { 0, 100 }, { 100, 300 }, { 300, -1 },
+		{ 300, 100 }, { -1, 300 }, { 0, 100 },
+		{ 100, 300 }, { 300, -1 },
 	};
 	static const int left_expected[] = { 1, 1, 0, 0, 0 };
 	size_t i;

@@ -117,8 +117,7 @@ static void check_sees_home(void **state)
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.3f, 0.5f, 2.0f);
 	rig_step(&r, 0.05);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE,
-	       OBP_MOVE_AROUND_OBJECT);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 }
 
 /* A guide is a goal too (thesis §3.3: pushers push toward a guide). */
@@ -128,8 +127,7 @@ static void check_sees_guide(void **state)
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
 	rig_at(&r, (double)r.fw.params.scan_duration_s);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE,
-	       OBP_MOVE_AROUND_OBJECT);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 }
 
 /* Fig. 2.3: Push Object --goal seen--> Move Around Object (row 6). */

@@ -65,8 +65,8 @@ static void defaults_are_the_documented_ones(void **state)
 static void braitenberg_weights_are_table_4_1(void **state)
 {
 	static const float table[FW_BRAITENBERG_ROWS][2] = {
-		{ -20000, 40000 }, { -30000, 50000 }, { -70000, 60000 },
-		{ 60000, -70000 }, { 50000, -30000 }, { 40000, -20000 },
+		{ -20000, 40000 }, { -30000, 50000 },  { -70000, 60000 },
+		{ 60000, -70000 }, { 50000, -30000 },  { 40000, -20000 },
 		{ -5000, -5000 },  { -10000, -10000 }, { -5000, -5000 },
 	};
 	struct fw_params p = fw_params_default();
@@ -74,8 +74,10 @@ static void braitenberg_weights_are_table_4_1(void **state)
 
 	(void)state;
 	for (i = 0; i < FW_BRAITENBERG_ROWS; i++) {
-		assert_true(p.braitenberg_weights[i][FW_MOTOR_1] == table[i][0]);
-		assert_true(p.braitenberg_weights[i][FW_MOTOR_2] == table[i][1]);
+		assert_true(p.braitenberg_weights[i][FW_MOTOR_1] ==
+			    table[i][0]);
+		assert_true(p.braitenberg_weights[i][FW_MOTOR_2] ==
+			    table[i][1]);
 	}
 }
 
