@@ -275,6 +275,19 @@ static void line_of_sight_margin(void **state)
 	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 56);
 	sense();
 	assert_false(pc.robot_in_line_of_sight);
+	/* A robot as wide as the guide it stands beside is as far as the
+	 * guide: beside it, not in front of it. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 60, 63);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 56, 59);
+	sense();
+	assert_false(pc.goal_is_home);
+	assert_false(pc.robot_in_line_of_sight);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 60, 63);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 59);
+	sense();
+	assert_true(pc.robot_in_line_of_sight);
 	/* No goal, no line of sight. */
 	fake_hal_clear_blobs(&h);
 	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 70);
