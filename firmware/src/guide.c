@@ -122,13 +122,15 @@ static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
 {
 	/* A goal first seen this close means the trail already reaches
 	 * here: one more guide would only crowd it. */
-	if (goal_within_spacing(io->p, io->pc))
+	if (io->p->join_when_goal_near && goal_within_spacing(io->p, io->pc))
 		return GUIDE_EV_GOAL_NEAR;
 	if (io->pc->goal.visible)
 		return GUIDE_EV_GOAL_SEEN;
-	return in_state(c, io) > io->p->explore_goal_timeout_s ?
-		       GUIDE_EV_TIMEOUT :
-		       FSM_NO_EVENT;
+	/* 0: never give up (the thesis). */
+	if (io->p->explore_goal_timeout_s > 0.0f &&
+	    in_state(c, io) > io->p->explore_goal_timeout_s)
+		return GUIDE_EV_TIMEOUT;
+	return FSM_NO_EVENT;
 }
 
 static void explore_goal_act(void *c, const struct fsm_io *io)

@@ -59,6 +59,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(los_margin_px, 2);
 	EQ(abandon_on_any_robot, 0);
 	EQ(explore_goal_timeout_s, 900.0f);
+	EQ(join_when_goal_near, 1);
 }
 
 /* Thesis Table 4.1, rows IR1..IR9, columns Motor 1 and Motor 2. */
