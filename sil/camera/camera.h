@@ -33,6 +33,15 @@ struct camera_params camera_params_default(uint16_t width_px, double fov_rad,
 
 struct camera_rig;
 
+/*
+ * Rasterize on n threads (llvmpipe's LP_NUM_THREADS; 0 or 1: on the
+ * caller's only, the default). Takes effect for the rigs created after the
+ * first call of the process; an LP_NUM_THREADS already in the environment
+ * wins. The pixels are the same for every n: llvmpipe fills each tile on
+ * one thread, in draw order.
+ */
+void camera_set_raster_threads(unsigned n);
+
 /* Make a rig for robot_count cameras. NULL with a message in err (len bytes)
  * when OSMesa cannot make a context or the sizes are impossible. */
 struct camera_rig *camera_rig_create(const struct camera_params *p,
@@ -50,6 +59,25 @@ void camera_rig_destroy(struct camera_rig *rig);
  */
 int camera_rig_render(struct camera_rig *rig, const struct scene *scene,
 		      const uint8_t *want, uint8_t *lines);
+
+/* How camera_rig_render_parts() gets its parts run: call fn(arg, p) once
+ * for every p in 0..parts-1, on any threads, and return when all are
+ * done. */
+typedef void camera_part_fn(void *arg, unsigned part);
+typedef void camera_runner(void *ctx, unsigned parts, camera_part_fn *fn,
+			   void *arg);
+
+/*
+ * camera_rig_render(), with the cameras' geometry (culling, clipping) and
+ * band reduction split into parts (1..CAMERA_MAX_PARTS) of consecutive
+ * cameras that run(ctx, ...) may run on threads at once; the draw stays on
+ * the caller's. run NULL: the parts one after the other. The triangles,
+ * their order and so the lines are those of camera_rig_render().
+ */
+#define CAMERA_MAX_PARTS 256u
+int camera_rig_render_parts(struct camera_rig *rig, const struct scene *scene,
+			    const uint8_t *want, uint8_t *lines, unsigned parts,
+			    camera_runner *run, void *ctx);
 
 /*
  * The flat, unlit colour (RGB) every camera renders for a scene colour:

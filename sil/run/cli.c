@@ -42,6 +42,9 @@ void cli_usage(FILE *to)
 	      "  --print-params       print the firmware parameters the run would\n"
 	      "                       use, as result.json records them (JSON),\n"
 	      "                       and exit without running\n"
+	      "  --threads N          sense and run the firmware on N threads\n"
+	      "                       (default 1); the result is the same for\n"
+	      "                       every N\n"
 	      "  --quiet              no progress line\n"
 	      "  --help               this text\n"
 	      "\n"
@@ -125,7 +128,7 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
 		    strcmp(a, "--lcm-url") && strcmp(a, "--set") &&
-		    strcmp(a, "--preset")) {
+		    strcmp(a, "--preset") && strcmp(a, "--threads")) {
 			snprintf(err, len, "unknown option '%s' (see --help)",
 				 a);
 			return -1;
@@ -149,6 +152,15 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 				return -1;
 			}
 			cli->robots = n;
+		} else if (strcmp(a, "--threads") == 0) {
+			if (parse_count(a, v, CLI_MAX_THREADS, &n, err, len))
+				return -1;
+			if (n == 0) {
+				snprintf(err, len,
+					 "--threads: needs at least 1");
+				return -1;
+			}
+			cli->threads = (unsigned)n;
 		} else if (strcmp(a, "--until") == 0) {
 			if (parse_seconds(a, v, &cli->until_s, err, len))
 				return -1;

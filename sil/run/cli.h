@@ -21,6 +21,7 @@ struct cli {
 	double snapshot_every_s;
 	const char *lcm_log;
 	const char *lcm_url;
+	unsigned threads; /* 0: one */
 	int quiet;
 	int help;
 	int print_params;   /* --print-params: print them, run nothing */
@@ -28,6 +29,9 @@ struct cli {
 	size_t set_count;   /* --set NAME=VALUE, in order */
 	const char *sets[CLI_MAX_SETS];
 };
+
+/* --threads allows 1..this. */
+#define CLI_MAX_THREADS 256ul
 
 /*
  * Parse argv into *cli (argv's strings are borrowed). Returns 0, or -1 with
