@@ -1,8 +1,8 @@
 # Fails, naming the files, if a C file under the source tree's firmware/,
-# hal/, sil/ or tests/ is not formatted as .clang-format says.
+# hal/, sil/, app/ or tests/ is not formatted as .clang-format says.
 # Run with -DCLANG_FORMAT=... -DROOT=... (the source tree).
 set(files "")
-foreach(dir firmware hal sil tests)
+foreach(dir firmware hal sil app tests)
   file(GLOB_RECURSE found ${ROOT}/${dir}/*.c ${ROOT}/${dir}/*.h)
   list(APPEND files ${found})
 endforeach()
