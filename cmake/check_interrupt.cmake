@@ -1,9 +1,11 @@
-# Start SIL_RUN on SCENARIO with --out WORK, send it SIGINT after a moment,
-# and check that it exits 130 and leaves a complete result.json (it parses)
-# marked interrupted, plus the trajectories.
+# Start SIL_RUN on SCENARIO with --out WORK, send it SIGINT once its first
+# snapshot shows the run has begun (INTERRUPT, the helper script, waits for
+# it: no guess of how long start-up takes), and check that it exits 130 and
+# leaves a complete result.json (it parses) marked interrupted, plus the
+# trajectories.
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND timeout --preserve-status -s INT 2 ${SIL_RUN} ${SCENARIO}
-                        --quiet --out ${WORK}
+execute_process(COMMAND sh ${INTERRUPT} ${WORK} snapshot_ ${SIL_RUN} ${SCENARIO}
+                        --quiet --out ${WORK} --snapshot-every 5
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 if(NOT rc EQUAL 130)
   message(FATAL_ERROR "exit status ${rc}, expected 130 (interrupted):\n${out}")

@@ -1,8 +1,17 @@
 # Run CMD (arguments separated by |), check its exit status is RC, that its
 # output (stdout and stderr) matches the regex OUT, that every file in
-# FILES (separated by |) exists afterwards, and (FILE_CONTAINS=path|regex)
-# that a file holds a match.
+# FILES (separated by |) exists afterwards, that none of ABSENT (separated
+# by |) does, that the output does not match NOT_OUT, and
+# (FILE_CONTAINS=path|regex) that a file holds a match. Paths in CLEAN
+# (separated by |) are removed before CMD runs.
 string(REPLACE "|" ";" argv "${CMD}")
+if(DEFINED CLEAN)
+  string(REPLACE "|" ";" clean "${CLEAN}")
+  file(REMOVE_RECURSE ${clean})
+endif()
+if(DEFINED ABSENT)
+  string(REPLACE "|" ";" absent "${ABSENT}")
+endif()
 execute_process(COMMAND ${argv} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE out)
 if(NOT "${rc}" STREQUAL "${RC}")
@@ -16,6 +25,16 @@ if(DEFINED FILES)
   foreach(f ${files})
     if(NOT EXISTS ${f})
       message(FATAL_ERROR "${f} was not written; output:\n${out}")
+    endif()
+  endforeach()
+endif()
+if(DEFINED NOT_OUT AND out MATCHES "${NOT_OUT}")
+  message(FATAL_ERROR "output should not match '${NOT_OUT}':\n${out}")
+endif()
+if(DEFINED ABSENT)
+  foreach(f ${absent})
+    if(EXISTS ${f})
+      message(FATAL_ERROR "${f} should not exist; output:\n${out}")
     endif()
   endforeach()
 endif()

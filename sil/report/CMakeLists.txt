@@ -8,6 +8,7 @@ add_library(sil_report STATIC
   json.c
   make_dir.c
   numfmt.c
+  out_dir.c
   png_file.c
   raster.c
   render.c

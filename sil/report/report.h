@@ -45,6 +45,32 @@ struct report_point {
  */
 int report_make_dir(const char *path, char *err, size_t len);
 
+/*
+ * Check that dir can hold a run's files before the run: create and remove
+ * dir/<longest_name>.tmp.<pid>, the longest path the run will write (every
+ * file goes through such a temporary, see above). Fails, with the reason,
+ * when the folder cannot be written or the path would be too long.
+ */
+int report_probe_dir(const char *dir, const char *longest_name, char *err,
+		     size_t len);
+
+/*
+ * True for the names of the files a run writes into its folder, which
+ * report_clean_dir() removes: result.json, object.csv, overview.png,
+ * robot_<digits>.csv, snapshot_<digits and dots>.png, and any of those
+ * followed by .tmp.<digits> (the temporary of a run that was killed).
+ */
+bool report_is_own_file(const char *name);
+
+/*
+ * Remove from dir every file report_is_own_file() names, so that a run
+ * into a folder used before does not mix with the old run's files (a
+ * robot_11.csv of a larger earlier run, its result.json). Nothing else in
+ * dir is touched. Fails on the first file that cannot be removed, or when
+ * dir cannot be read.
+ */
+int report_clean_dir(const char *dir, char *err, size_t len);
+
 /* ---- result.json ------------------------------------------------------- */
 
 /* One robot as it ended the run. */
@@ -149,11 +175,15 @@ int report_traj_write(const struct report_traj *traj, const char *dir,
 /* Longest name report_snapshot_name() can produce, with the NUL. */
 #define REPORT_SNAPSHOT_NAME_MAX 32
 
+/* Later snapshot times are named as this one (the width stays fixed). */
+#define REPORT_SNAPSHOT_TIME_MAX_S 99999999.999
+
 /*
  * The file name of a snapshot at simulated time time_s:
- * "snapshot_<seconds, rounded to the nearest, at least 6 digits>.png";
- * negative or non-finite times count as 0. Snapshots taken less than a
- * second apart can therefore share a name (the later one wins). Returns
+ * "snapshot_<whole seconds, 8 digits>.<milliseconds, 3 digits>.png", e.g.
+ * snapshot_00000060.300.png, so that names sort by time and snapshots at
+ * least a millisecond apart never share one. Negative or non-finite times
+ * count as 0, times beyond REPORT_SNAPSHOT_TIME_MAX_S as that. Returns
  * name, which must hold REPORT_SNAPSHOT_NAME_MAX bytes.
  */
 const char *report_snapshot_name(double time_s,

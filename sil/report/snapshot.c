@@ -16,13 +16,16 @@
 const char *report_snapshot_name(double time_s,
 				 char name[REPORT_SNAPSHOT_NAME_MAX])
 {
-	long long seconds = 0;
+	long long ms = 0;
 
-	/* Above 1e15 s a double no longer holds whole seconds anyway. */
+	/* Whole milliseconds, so that periods under a second keep a file
+	 * each; clamped so every name has the same width and sorts. */
 	if (isfinite(time_s) && time_s > 0)
-		seconds = llround(fmin(time_s, 1e15));
-	snprintf(name, REPORT_SNAPSHOT_NAME_MAX, "snapshot_%06lld.png",
-		 seconds);
+		ms = llround(fmin(time_s, REPORT_SNAPSHOT_TIME_MAX_S) * 1000.0);
+	/* The modulo changes nothing (the clamp did it); it shows the
+	 * compiler the name fits. */
+	snprintf(name, REPORT_SNAPSHOT_NAME_MAX, "snapshot_%08u.%03u.png",
+		 (unsigned)(ms / 1000 % 100000000), (unsigned)(ms % 1000));
 	return name;
 }
 

@@ -28,6 +28,30 @@ static void on_signal(int sig)
 	stop_requested = 1;
 }
 
+/*
+ * Ctrl-C and kill only set a flag, from the first instruction on: a signal
+ * during start-up (scenario, OSMesa, LCM) is seen before the run and ends
+ * it cleanly, never by the default action. SA_RESTART keeps the libraries'
+ * system calls from failing with EINTR. A parent may have blocked them;
+ * unblock them so a run can always be stopped.
+ */
+static void catch_stop_signals(void)
+{
+	struct sigaction sa;
+	sigset_t set;
+
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_signal;
+	sa.sa_flags = SA_RESTART;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sigemptyset(&set);
+	sigaddset(&set, SIGINT);
+	sigaddset(&set, SIGTERM);
+	sigprocmask(SIG_UNBLOCK, &set, NULL);
+}
+
 static void print_summary(const struct scenario *sc,
 			  const struct sim_summary *s)
 {
@@ -62,6 +86,7 @@ int main(int argc, char **argv)
 	char err[1024], buf[1024];
 	int rc = EXIT_USAGE;
 
+	catch_stop_signals();
 	if (cli_parse(argc, argv, &cli, err, sizeof(err)) != 0) {
 		fprintf(stderr, "sil_run: %s\n", err);
 		return EXIT_USAGE;
@@ -82,6 +107,15 @@ int main(int argc, char **argv)
 	if (scenario_place_robots(sc, sc->sim.seed, &serr) != 0)
 		goto bad_scenario;
 
+	/* Stopped before the run: nothing to write, so no --out folder. */
+	if (stop_requested) {
+		memset(&sum, 0, sizeof(sum));
+		sum.outcome = SIM_INTERRUPTED;
+		print_summary(sc, &sum);
+		rc = EXIT_INTERRUPTED;
+		goto out;
+	}
+
 	opt = sim_options_default();
 	opt.until_s = cli.until_s;
 	opt.lcm_url = cli.lcm_url;
@@ -96,8 +130,6 @@ int main(int argc, char **argv)
 		rc = EXIT_RUN_FAILED;
 		goto out;
 	}
-	signal(SIGINT, on_signal);
-	signal(SIGTERM, on_signal);
 	err[0] = '\0';
 	sim_run(sim, &stop_requested, &sum, err, sizeof(err));
 	if (sum.outcome == SIM_FAILED)

@@ -87,6 +87,46 @@ void sim_destroy(struct sim *s)
 	free(s);
 }
 
+/* The longest file name the run will write into its --out folder. */
+static void longest_out_name(const struct sim *s, char *name, size_t size)
+{
+	const double until = s->opt.until_s > 0.0 ? s->opt.until_s :
+						    s->sc->sim.time_limit_s;
+	char candidate[REPORT_SNAPSHOT_NAME_MAX];
+
+	snprintf(name, size, "%s", "result.json");
+	snprintf(candidate, sizeof(candidate), "robot_%zu.csv",
+		 s->robots > 0 ? s->robots - 1 : 0);
+	if (strlen(candidate) > strlen(name))
+		snprintf(name, size, "%s", candidate);
+	if (s->opt.snapshot_every_s > 0.0) {
+		if (strlen("overview.png") > strlen(name))
+			snprintf(name, size, "%s", "overview.png");
+		report_snapshot_name(until, candidate);
+		if (strlen(candidate) > strlen(name))
+			snprintf(name, size, "%s", candidate);
+	}
+}
+
+/*
+ * Make the --out folder, check that the run's longest file name can be
+ * written there, and remove an earlier run's files from it.
+ */
+static int prepare_out_dir(const struct sim *s, char *err, size_t len)
+{
+	char name[64], why[1024];
+	const char *dir = s->opt.out_dir;
+
+	longest_out_name(s, name, sizeof(name));
+	if (report_make_dir(dir, why, sizeof(why)) != 0 ||
+	    report_probe_dir(dir, name, why, sizeof(why)) != 0 ||
+	    report_clean_dir(dir, why, sizeof(why)) != 0) {
+		snprintf(err, len, "--out folder cannot be used: %s", why);
+		return -1;
+	}
+	return 0;
+}
+
 struct sim *sim_create(const struct scenario *sc,
 		       const struct sim_options *opt, char *err, size_t len)
 {
@@ -113,8 +153,7 @@ struct sim *sim_create(const struct scenario *sc,
 		goto out_of_memory;
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
-	if (s->opt.out_dir != NULL &&
-	    report_make_dir(s->opt.out_dir, err, len) != 0)
+	if (s->opt.out_dir != NULL && prepare_out_dir(s, err, len) != 0)
 		goto fail;
 	s->world = world_create(sc, err, len);
 	if (s->world == NULL)
@@ -295,14 +334,15 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.real_time_factor = sum->real_time_factor;
 	r.robots_final = fin;
 
-	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
-		goto out;
+	/* result.json last: it is the mark of a complete set of results. */
 	if (report_traj_write(s->traj, s->opt.out_dir, err, len) != 0)
 		goto out;
 	if (s->opt.snapshot_every_s > 0.0 &&
 	    report_overview_write(s->opt.out_dir, world_scene(s->world),
 				  s->traj, s->guide_at, s->guide_count, err,
 				  len) != 0)
+		goto out;
+	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
 		goto out;
 	rc = 0;
 out:

@@ -68,9 +68,12 @@ struct sim;
 
 /*
  * Build a run from a scenario whose robots are placed (scenario_place_
- * robots()), creating opt->out_dir if given. The scenario is borrowed and
- * must outlive the run. Returns NULL with a message in err (len bytes) when
- * a part cannot be set up or the output folder cannot be made.
+ * robots()). With opt->out_dir: create the folder, check that the run's
+ * longest file name can be written there, and remove the files an earlier
+ * run left in it (report_clean_dir(); nothing else). The scenario is
+ * borrowed and must outlive the run. Returns NULL with a message in err
+ * (len bytes) when a part cannot be set up or the output folder cannot be
+ * used.
  */
 struct sim *sim_create(const struct scenario *sc,
 		       const struct sim_options *opt, char *err, size_t len);
@@ -78,9 +81,9 @@ void sim_destroy(struct sim *s);
 
 /*
  * Run until the object touches Home, the time limit, or *stop becomes
- * non-zero (stop may be NULL). Then, when out_dir is set, write
- * result.json, the trajectories and the overview image (an interrupted run
- * too, marked so). Fills *out. A message for SIM_FAILED goes to err.
+ * non-zero (stop may be NULL). Then, when out_dir is set, write the
+ * trajectories, the overview image and, last, result.json (an interrupted
+ * run too, marked so): a folder with result.json holds a complete set. Fills *out. A message for SIM_FAILED goes to err.
  */
 void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	     struct sim_summary *out, char *err, size_t len);

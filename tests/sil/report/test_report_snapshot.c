@@ -114,7 +114,7 @@ static void test_snapshot_content(void **state)
 	assert_int_equal(report_snapshot_write(dir, &s, err, sizeof(err)), 0);
 	assert_string_equal(err, "");
 	assert_int_equal(count_entries(dir), 1);
-	im = read_png(path_in(dir, "snapshot_000012.png"));
+	im = read_png(path_in(dir, "snapshot_00000012.400.png"));
 	assert_int_equal(im.width, 210);
 	assert_int_equal(im.height, 210);
 
@@ -155,8 +155,8 @@ static void test_same_scene_same_bytes(void **state)
 	snprintf(b_dir, sizeof(b_dir), "%s", scratch_dir("same_b"));
 	assert_int_equal(report_snapshot_write(a_dir, &s, err, sizeof(err)), 0);
 	assert_int_equal(report_snapshot_write(b_dir, &s, err, sizeof(err)), 0);
-	a = read_whole(path_in(a_dir, "snapshot_000012.png"), &a_size);
-	b = read_whole(path_in(b_dir, "snapshot_000012.png"), &b_size);
+	a = read_whole(path_in(a_dir, "snapshot_00000012.400.png"), &a_size);
+	b = read_whole(path_in(b_dir, "snapshot_00000012.400.png"), &b_size);
 	assert_non_null(a);
 	assert_non_null(b);
 	assert_int_equal(a_size, b_size);
@@ -166,7 +166,7 @@ static void test_same_scene_same_bytes(void **state)
 	test_robots[0].yaw = 0.5;
 	assert_int_equal(report_snapshot_write(b_dir, &s, err, sizeof(err)), 0);
 	test_robots[0].yaw = 0;
-	c = read_whole(path_in(b_dir, "snapshot_000012.png"), &c_size);
+	c = read_whole(path_in(b_dir, "snapshot_00000012.400.png"), &c_size);
 	assert_non_null(c);
 	assert_true(c_size != a_size || memcmp(a, c, a_size) != 0);
 	free(a);
@@ -187,7 +187,7 @@ static void test_size_cap(void **state)
 	s.arena_height = 20;
 	s.time_s = 3599.6;
 	assert_int_equal(report_snapshot_write(dir, &s, err, sizeof(err)), 0);
-	im = read_png(path_in(dir, "snapshot_003600.png"));
+	im = read_png(path_in(dir, "snapshot_00003599.600.png"));
 	assert_int_equal(im.width, 1200);
 	assert_int_equal(im.height, 803); /* 20.2 m * 1200 / 30.2 m, up */
 	free(im.rgb);
@@ -242,21 +242,44 @@ static void test_names(void **state)
 
 	(void)state;
 	assert_string_equal(report_snapshot_name(0, name),
-			    "snapshot_000000.png");
+			    "snapshot_00000000.000.png");
 	assert_string_equal(report_snapshot_name(59.6, name),
-			    "snapshot_000060.png");
+			    "snapshot_00000059.600.png");
+	assert_string_equal(report_snapshot_name(0.3, name),
+			    "snapshot_00000000.300.png");
 	assert_string_equal(report_snapshot_name(119.999999, name),
-			    "snapshot_000120.png");
+			    "snapshot_00000120.000.png");
 	assert_string_equal(report_snapshot_name(-3, name),
-			    "snapshot_000000.png");
+			    "snapshot_00000000.000.png");
 	assert_string_equal(report_snapshot_name(NAN, name),
-			    "snapshot_000000.png");
+			    "snapshot_00000000.000.png");
 	assert_string_equal(report_snapshot_name(1234567, name),
-			    "snapshot_1234567.png");
+			    "snapshot_01234567.000.png");
+	assert_string_equal(report_snapshot_name(10000000, name),
+			    "snapshot_10000000.000.png");
 	assert_string_equal(report_snapshot_name(INFINITY, name),
-			    "snapshot_000000.png");
+			    "snapshot_00000000.000.png");
 	assert_string_equal(report_snapshot_name(1e300, name),
-			    "snapshot_1000000000000000.png");
+			    "snapshot_99999999.999.png");
+}
+
+/* Snapshots a fraction of a second apart: one file each, in time order. */
+static void test_names_sort_by_time(void **state)
+{
+	char a[REPORT_SNAPSHOT_NAME_MAX], b[REPORT_SNAPSHOT_NAME_MAX];
+	int i;
+
+	(void)state;
+	for (i = 0; i < 40; i++) {
+		report_snapshot_name(i * 0.3, a);
+		report_snapshot_name((i + 1) * 0.3, b);
+		if (strcmp(a, b) >= 0)
+			fail_msg("'%s' (t=%.1f) does not sort before '%s'", a,
+				 i * 0.3, b);
+	}
+	report_snapshot_name(999999.5, a);
+	report_snapshot_name(1000000.5, b);
+	assert_true(strcmp(a, b) < 0);
 }
 
 static void test_errors(void **state)
@@ -330,7 +353,7 @@ static void test_snapshot_short_write(void **state)
 	assert_int_equal(setrlimit(RLIMIT_FSIZE, &saved), 0);
 	signal(SIGXFSZ, old_handler);
 	assert_int_equal(ret, -1);
-	assert_non_null(strstr(err, "snapshot_000012.png"));
+	assert_non_null(strstr(err, "snapshot_00000012.400.png"));
 	assert_int_equal(count_entries(dir), 0);
 }
 
@@ -342,6 +365,7 @@ int main(void)
 		cmocka_unit_test(test_size_cap),
 		cmocka_unit_test(test_overview),
 		cmocka_unit_test(test_names),
+		cmocka_unit_test(test_names_sort_by_time),
 		cmocka_unit_test(test_errors),
 		cmocka_unit_test(test_libpng_write_error),
 		cmocka_unit_test(test_snapshot_short_write),

@@ -32,8 +32,20 @@ set_tests_properties(sil_run_exp1_reaches_home sil_run_is_deterministic PROPERTI
 # Ctrl-C: exit 130, and every result still written whole, marked so.
 add_test(NAME sil_run_interrupt_keeps_results COMMAND ${CMAKE_COMMAND}
          -DSIL_RUN=$<TARGET_FILE:sil_run> -DSCENARIO=${scen}/exp3.yaml
-         -DWORK=${work}/interrupted -P ${PROJECT_SOURCE_DIR}/cmake/check_interrupt.cmake)
+         -DWORK=${work}/interrupted
+         -DINTERRUPT=${CMAKE_CURRENT_SOURCE_DIR}/interrupt_when_started.sh
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_interrupt.cmake)
 set_tests_properties(sil_run_interrupt_keeps_results PROPERTIES LABELS no-sanitize)
+
+# Ctrl-C during start-up (already pending when sil_run starts): exit 130
+# with a summary, and no --out folder, since nothing ran.
+add_executable(exec_with exec_with.c)
+khepera_c11(exec_with)
+add_test(NAME sil_run_interrupt_at_start COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:exec_with>|--sigint-pending|$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--quiet|--out|${work}/interrupted-at-start
+         -DRC=130 -DOUT=interrupted.*seed -DCLEAN=${work}/interrupted-at-start
+         -DABSENT=${work}/interrupted-at-start
+         -P ${check})
 
 # The LCM event log holds the sensor messages (lcm-logplayer can read it).
 add_test(NAME sil_run_writes_lcm_log COMMAND ${CMAKE_COMMAND}
@@ -45,3 +57,45 @@ add_test(NAME sil_run_writes_lcm_log COMMAND ${CMAKE_COMMAND}
 add_test(NAME sil_run_bad_out_dir COMMAND ${CMAKE_COMMAND}
          -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--quiet|--out|${PROJECT_SOURCE_DIR}/README.md/out
          -DRC=3 -DOUT=README.md -P ${check})
+
+# An existing folder that cannot be written fails before the run (exit 3,
+# no summary line: nothing ran).
+add_test(NAME sil_run_out_dir_unwritable COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--quiet|--until|5|--out|/proc/self
+         -DRC=3 -DOUT=--out.folder.cannot.be.used:.*/proc/self -DNOT_OUT=seed
+         -P ${check})
+
+# A folder name that fits, but leaves no room for the run's longest file
+# name (its temporary, result.json.tmp.<pid>): refused before the run too.
+string(LENGTH "${work}/long" long_used)
+set(long_dir ${work}/long)
+math(EXPR long_left "4083 - ${long_used}")
+while(long_left GREATER 0)
+  if(long_left GREATER 201)
+    string(REPEAT "d" 200 part)
+  else()
+    math(EXPR part_len "${long_left} - 1")
+    string(REPEAT "d" ${part_len} part)
+  endif()
+  string(APPEND long_dir "/${part}")
+  string(LENGTH "${long_dir}" long_used)
+  math(EXPR long_left "4083 - ${long_used}")
+endwhile()
+add_test(NAME sil_run_out_dir_too_long COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--quiet|--until|5|--out|${long_dir}
+         -DRC=3 -DOUT=result.json.in.a.4083-byte.folder.name -DNOT_OUT=seed
+         -DCLEAN=${work}/long -P ${check})
+
+# A folder used before: the old run's files go, nobody else's.
+add_test(NAME sil_run_out_dir_reused COMMAND ${CMAKE_COMMAND}
+         -DSIL_RUN=$<TARGET_FILE:sil_run> -DSCENARIO=${scen}/exp1.yaml
+         -DWORK=${work}/reused -DMODE=reuse
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_out_dir.cmake)
+
+# A file that cannot be written (as on a full disk): exit 3, no
+# result.json, no temporary files.
+add_test(NAME sil_run_out_dir_write_fails COMMAND ${CMAKE_COMMAND}
+         -DSIL_RUN=$<TARGET_FILE:sil_run> -DSCENARIO=${scen}/exp1.yaml
+         -DWORK=${work}/partial -DMODE=partial
+         -DEXEC_WITH=$<TARGET_FILE:exec_with>
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_out_dir.cmake)
