@@ -6,7 +6,8 @@ target_link_libraries(sil_sim PUBLIC firmware sil_world sil_camera sil_bus
 khepera_c11(sil_sim)
 
 add_library(sil_cli STATIC cli.c)
-target_include_directories(sil_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sil_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${PROJECT_SOURCE_DIR}/sil)
 target_link_libraries(sil_cli PRIVATE m)
 khepera_c11(sil_cli)
 

@@ -1,6 +1,7 @@
 /*
  * cli.c - see cli.h.
  */
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -8,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "scenario/scenario.h"
 
 void cli_usage(FILE *to)
 {
@@ -19,13 +21,15 @@ void cli_usage(FILE *to)
 	      "\n"
 	      "options:\n"
 	      "  --seed N             random seed (default: the scenario's)\n"
-	      "  --robots N           number of robots (default: the scenario's)\n"
-	      "  --until SIM_SECONDS  stop at this simulated time (default: the\n"
-	      "                       scenario's time limit)\n"
+	      "  --robots N           number of robots, 1 to 4096 (default: the\n"
+	      "                       scenario's)\n"
+	      "  --until SIM_SECONDS  stop at this simulated time, at most 1e7 s\n"
+	      "                       (default: the scenario's time limit)\n"
 	      "  --out DIR            write DIR/result.json, per-robot CSV\n"
 	      "                       trajectories and object.csv\n"
 	      "  --snapshot-every S   with --out: a top-down PNG every S simulated\n"
-	      "                       seconds, and DIR/overview.png at the end\n"
+	      "                       seconds (0.01 to 1e7), and DIR/overview.png\n"
+	      "                       at the end\n"
 	      "  --lcm-log FILE       also write every sensor message to an LCM\n"
 	      "                       event log (lcm-logplayer, lcm-spy)\n"
 	      "  --lcm-url URL        LCM provider (default memq://, in-process)\n"
@@ -38,35 +42,51 @@ void cli_usage(FILE *to)
 	      to);
 }
 
-static int parse_count(const char *opt, const char *s, unsigned long max,
-		       unsigned long *out, char *err, size_t len)
+/* strtoul() and strtod() skip leading blanks and take a sign: a value
+ * must start with a digit (or a '.') to be read as what it looks like. */
+static int starts_as_number(const char *s)
+{
+	return isdigit((unsigned char)s[0]) ||
+	       (s[0] == '.' && isdigit((unsigned char)s[1]));
+}
+
+static int parse_count(const char *opt, const char *s, unsigned long lo,
+		       unsigned long hi, unsigned long *out, char *err,
+		       size_t len)
 {
 	char *end;
 	unsigned long v;
 
 	errno = 0;
 	v = strtoul(s, &end, 10);
-	if (*s == '\0' || *s == '-' || *end != '\0' || errno != 0 || v > max) {
-		snprintf(err, len, "%s: '%s' is not a whole number from 0 to %lu",
-			 opt, s, max);
+	if (!isdigit((unsigned char)s[0]) || *end != '\0' || errno != 0 ||
+	    v < lo || v > hi) {
+		snprintf(err, len, "%s: '%s' is not a whole number from %lu "
+			 "to %lu", opt, s, lo, hi);
 		return -1;
 	}
 	*out = v;
 	return 0;
 }
 
-static int parse_seconds(const char *opt, const char *s, double *out,
-			 char *err, size_t len)
+static int parse_seconds(const char *opt, const char *s, double lo,
+			 double hi, double *out, char *err, size_t len)
 {
 	char *end;
 	double v;
 
 	errno = 0;
 	v = strtod(s, &end);
-	if (*s == '\0' || *end != '\0' || errno != 0 || !isfinite(v) ||
-	    v <= 0.0) {
+	if (!starts_as_number(s) || *end != '\0' || errno != 0 ||
+	    !isfinite(v) || v <= 0.0) {
 		snprintf(err, len, "%s: '%s' is not a positive number of seconds",
 			 opt, s);
+		return -1;
+	}
+	if (v < lo || v > hi) {
+		snprintf(err, len, "%s: '%s' is %s than %g s, the %s allowed",
+			 opt, s, v < lo ? "less" : "more", v < lo ? lo : hi,
+			 v < lo ? "least" : "most");
 		return -1;
 	}
 	*out = v;
@@ -91,7 +111,8 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 			cli->quiet = 1;
 			continue;
 		}
-		if (strncmp(a, "--", 2) != 0) {
+		/* "-" alone may name a file; any other dash is an option. */
+		if (a[0] != '-' || a[1] == '\0') {
 			if (cli->scenario_path != NULL) {
 				snprintf(err, len, "one scenario only: '%s' and "
 					 "'%s'", cli->scenario_path, a);
@@ -113,24 +134,23 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		}
 		i++;
 		if (strcmp(a, "--seed") == 0) {
-			if (parse_count(a, v, 4294967295ul, &n, err, len))
+			if (parse_count(a, v, 0, 4294967295ul, &n, err, len))
 				return -1;
 			cli->has_seed = 1;
 			cli->seed = (uint32_t)n;
 		} else if (strcmp(a, "--robots") == 0) {
-			if (parse_count(a, v, 100000ul, &n, err, len))
+			if (parse_count(a, v, 1, SCENARIO_MAX_ROBOTS, &n, err,
+					len))
 				return -1;
-			if (n == 0) {
-				snprintf(err, len, "--robots: needs at least 1");
-				return -1;
-			}
 			cli->robots = n;
 		} else if (strcmp(a, "--until") == 0) {
-			if (parse_seconds(a, v, &cli->until_s, err, len))
+			if (parse_seconds(a, v, 0.0, CLI_MAX_SECONDS,
+					  &cli->until_s, err, len))
 				return -1;
 		} else if (strcmp(a, "--snapshot-every") == 0) {
-			if (parse_seconds(a, v, &cli->snapshot_every_s, err,
-					  len))
+			if (parse_seconds(a, v, CLI_MIN_SNAPSHOT_EVERY_S,
+					  CLI_MAX_SECONDS,
+					  &cli->snapshot_every_s, err, len))
 				return -1;
 		} else if (strcmp(a, "--out") == 0) {
 			cli->out_dir = v;

@@ -8,6 +8,13 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* --until and --snapshot-every at most: the scenario's largest time limit
+ * (beyond it the step count would overflow its arithmetic). */
+#define CLI_MAX_SECONDS 1e7
+/* --snapshot-every at least: snapshots named by the millisecond
+ * (report_snapshot_name()) then always get a file each. */
+#define CLI_MIN_SNAPSHOT_EVERY_S 0.01
+
 struct cli {
 	const char *scenario_path;
 	int has_seed;

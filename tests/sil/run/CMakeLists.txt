@@ -99,3 +99,26 @@ add_test(NAME sil_run_out_dir_write_fails COMMAND ${CMAKE_COMMAND}
          -DWORK=${work}/partial -DMODE=partial
          -DEXEC_WITH=$<TARGET_FILE:exec_with>
          -P ${PROJECT_SOURCE_DIR}/cmake/check_out_dir.cmake)
+
+# Snapshots under a second apart: a file each, named in time order.
+add_test(NAME sil_run_snapshots_sub_second COMMAND ${CMAKE_COMMAND}
+         -DSIL_RUN=$<TARGET_FILE:sil_run> -DSCENARIO=${scen}/exp1.yaml
+         -DWORK=${work}/sub-second -DMODE=snapshots
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_out_dir.cmake)
+
+# Times whose step count would overflow: refused as bad usage (exit 2).
+add_test(NAME sil_run_until_too_large COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--until|1e17
+         -DRC=2 -DOUT=--until:.*more.than.1e\\+07 -P ${check})
+add_test(NAME sil_run_snapshot_every_too_large COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--until|1|--out|${work}/huge-snap|--snapshot-every|1e308
+         -DRC=2 -DOUT=--snapshot-every:.*more.than -DABSENT=${work}/huge-snap
+         -DCLEAN=${work}/huge-snap -P ${check})
+
+# Options sil_run does not know, and numbers with a blank or a sign.
+add_test(NAME sil_run_unknown_short_option COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|-x
+         -DRC=2 -DOUT=unknown.option.'-x' -P ${check})
+add_test(NAME sil_run_seed_with_blank_and_minus COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--seed| -18446744073709551615"
+         -DRC=2 -DOUT=--seed -P ${check})

@@ -96,6 +96,63 @@ static void mistakes_are_named(void **state)
 	expect_error(4, snap_no_out, "--snapshot-every needs --out");
 }
 
+/* What a user types by mistake, and what the message must say. */
+static void mistakes_say_what_is_allowed(void **state)
+{
+	const char *dash_x[] = { "sil_run", "a.yaml", "-x" };
+	const char *dash_x_first[] = { "sil_run", "-x", "a.yaml" };
+	const char *space_minus_seed[] = { "sil_run", "a.yaml", "--seed",
+					   " -18446744073709551615" };
+	const char *space_seed[] = { "sil_run", "a.yaml", "--seed", " 5" };
+	const char *space_minus_robots[] = { "sil_run", "a.yaml", "--robots",
+					     " -4" };
+	const char *plus_robots[] = { "sil_run", "a.yaml", "--robots", "+4" };
+	const char *space_until[] = { "sil_run", "a.yaml", "--until", " 5" };
+	const char *minus_zero[] = { "sil_run", "a.yaml", "--until", "-0" };
+	const char *many_robots[] = { "sil_run", "a.yaml", "--robots",
+				      "4097" };
+	const char *huge_until[] = { "sil_run", "a.yaml", "--until", "1e17" };
+	const char *huge_snap[] = { "sil_run", "a.yaml", "--out", "o",
+				    "--snapshot-every", "1e308" };
+	const char *tiny_snap[] = { "sil_run", "a.yaml", "--out", "o",
+				    "--snapshot-every", "0.001" };
+
+	(void)state;
+	expect_error(3, dash_x, "unknown option '-x'");
+	expect_error(3, dash_x_first, "unknown option '-x'");
+	expect_error(4, space_minus_seed, "--seed: ' -18446744073709551615' "
+		     "is not a whole number from 0 to 4294967295");
+	expect_error(4, space_seed, "--seed: ' 5'");
+	expect_error(4, space_minus_robots, "--robots: ' -4'");
+	expect_error(4, plus_robots, "--robots: '+4'");
+	expect_error(4, space_until, "--until: ' 5'");
+	expect_error(4, minus_zero, "--until: '-0'");
+	expect_error(4, many_robots, "--robots: '4097' is not a whole number "
+		     "from 1 to 4096");
+	expect_error(4, huge_until, "--until: '1e17' is more than 1e+07 s");
+	expect_error(6, huge_snap, "--snapshot-every: '1e308' is more than "
+		     "1e+07 s");
+	expect_error(6, tiny_snap, "--snapshot-every: '0.001' is less than "
+		     "0.01 s");
+}
+
+/* The largest values allowed are taken. */
+static void limits_are_allowed(void **state)
+{
+	const char *argv[] = { "sil_run", "a.yaml", "--robots", "4096",
+			       "--until", "1e7", "--out", "o",
+			       "--snapshot-every", "0.01", "--seed",
+			       "4294967295", "-" };
+
+	(void)state;
+	assert_int_equal(parse(13, argv), -1);	/* "-" is a second path */
+	assert_int_equal(parse(12, argv), 0);
+	assert_int_equal(cli.robots, 4096);
+	assert_true(cli.until_s == 1e7);
+	assert_true(cli.snapshot_every_s == 0.01);
+	assert_int_equal(cli.seed, 4294967295u);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -103,6 +160,8 @@ int main(void)
 		cmocka_unit_test(defaults),
 		cmocka_unit_test(help_needs_no_scenario),
 		cmocka_unit_test(mistakes_are_named),
+		cmocka_unit_test(mistakes_say_what_is_allowed),
+		cmocka_unit_test(limits_are_allowed),
 	};
 
 	return cmocka_run_group_tests_name("sil_run command line", tests, NULL,
