@@ -206,8 +206,10 @@ static void charge(struct sim *s, enum sim_phase phase, double *mark)
 	*mark = now;
 }
 
-/* Sample every robot's sensors and hand them over the bus. */
-static int publish_sensors(struct sim *s, int with_image)
+/* Sample every robot's sensors and hand them over the bus. On failure,
+ * err says which part failed and why. */
+static int publish_sensors(struct sim *s, int with_image, char *err,
+			   size_t len)
 {
 	const struct scenario_camera *cam = &s->sc->sensors.camera;
 	struct sensor_sample smp;
@@ -217,8 +219,11 @@ static int publish_sensors(struct sim *s, int with_image)
 
 	if (with_image) {
 		if (camera_rig_render(s->rig, world_scene(s->world), NULL,
-				      s->lines) != 0)
+				      s->lines) != 0) {
+			snprintf(err, len, "camera: OSMesa could not render "
+				 "the robots' views");
 			return -1;
+		}
 		s->image_sequence++;
 		charge(s, SIM_PHASE_CAMERA, &mark);
 	}
@@ -234,10 +239,16 @@ static int publish_sensors(struct sim *s, int with_image)
 		world_read_sonar(s->world, i, &s->noise[i], smp.sonar_cm);
 		sensors += wall_clock_s() - t0;
 		smp.rgb = s->lines + i * (size_t)cam->width_px * 3;
-		if (sensor_bus_publish(s->bus, i, &smp) != 0)
+		if (sensor_bus_publish(s->bus, i, &smp) != 0) {
+			snprintf(err, len, "sensor bus, robot %zu: %s", i,
+				 sensor_bus_error(s->bus));
 			return -1;
+		}
 	}
 	rc = sensor_bus_deliver(s->bus) < 0 ? -1 : 0;
+	if (rc != 0)
+		snprintf(err, len, "sensor bus, delivery: %s",
+			 sensor_bus_error(s->bus));
 	charge(s, SIM_PHASE_BUS, &mark);
 	s->phase_wall_s[SIM_PHASE_BUS] -= sensors;
 	s->phase_wall_s[SIM_PHASE_SENSORS] += sensors;
@@ -383,6 +394,7 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	const long last_step = lround(until / dt);
 	struct progress prog;
 	double start = wall_clock_s(), t = 0.0, mark;
+	char why[512];
 	long k;
 	size_t i;
 
@@ -399,9 +411,9 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		}
 		if (k % fw_every == 0) {
 			sensor_bus_set_time(s->bus, t);
-			if (publish_sensors(s, k % image_every == 0) != 0) {
-				snprintf(err, len, "t=%.2f s: camera or sensor "
-					 "bus failed", t);
+			if (publish_sensors(s, k % image_every == 0, why,
+					    sizeof(why)) != 0) {
+				snprintf(err, len, "t=%.2f s: %s", t, why);
 				out->outcome = SIM_FAILED;
 				break;
 			}

@@ -122,3 +122,8 @@ add_test(NAME sil_run_unknown_short_option COMMAND ${CMAKE_COMMAND}
 add_test(NAME sil_run_seed_with_blank_and_minus COMMAND ${CMAKE_COMMAND}
          "-DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--seed| -18446744073709551615"
          -DRC=2 -DOUT=--seed -P ${check})
+
+# An LCM log that cannot be written: the message says what and why.
+add_test(NAME sil_run_lcm_log_fails COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--until|2|--quiet|--lcm-log|/dev/full
+         -DRC=3 "-DOUT=cannot write the LCM log: No space left on device" -P ${check})
