@@ -114,6 +114,53 @@ static int parser_error(const yaml_parser_t *parser, const char *path,
 				  "YAML syntax error: %s", problem);
 }
 
+/*
+ * Walk the file's parse events (no document is built) and refuse nesting
+ * deeper than YAML_FILE_MAX_DEPTH at the collection that goes too deep.
+ * libyaml's document loader takes time growing with the square of the
+ * depth (a 1 MiB file of '[' would take hours); this walk stops at the
+ * limit. Returns 0 when the depth is fine or the text is not valid YAML
+ * (the loader then reports that error as usual), -1 with *err filled.
+ */
+static int check_depth(const char *path, const unsigned char *text,
+		       size_t len, struct scenario_error *err)
+{
+	yaml_parser_t parser;
+	yaml_event_t event;
+	int depth = 0, ret = 0, done = 0;
+
+	if (!yaml_parser_initialize(&parser))
+		return 0; /* out of memory: the loader will say so */
+	yaml_parser_set_input_string(&parser, text, len);
+	while (!done && yaml_parser_parse(&parser, &event)) {
+		switch (event.type) {
+		case YAML_SEQUENCE_START_EVENT:
+		case YAML_MAPPING_START_EVENT:
+			if (++depth > YAML_FILE_MAX_DEPTH) {
+				ret = scenario_error_set(
+					err, path, src_of_mark(event.start_mark),
+					"nested more than %d levels deep "
+					"(lists and mappings inside each "
+					"other)", YAML_FILE_MAX_DEPTH);
+				done = 1;
+			}
+			break;
+		case YAML_SEQUENCE_END_EVENT:
+		case YAML_MAPPING_END_EVENT:
+			depth--;
+			break;
+		case YAML_STREAM_END_EVENT:
+			done = 1;
+			break;
+		default:
+			break;
+		}
+		yaml_event_delete(&event);
+	}
+	yaml_parser_delete(&parser);
+	return ret;
+}
+
 int yaml_file_load(const char *path, yaml_document_t *doc,
 		   struct scenario_error *err)
 {
@@ -127,6 +174,8 @@ int yaml_file_load(const char *path, yaml_document_t *doc,
 	memset(doc, 0, sizeof(*doc));
 	if (read_whole_file(path, &text, &len, err))
 		return -1;
+	if (check_depth(path, text, len, err) != 0)
+		goto out_text;
 	if (!yaml_parser_initialize(&parser)) {
 		scenario_error_set(err, path, src_of_offset(text, len, 0),
 				   "out of memory");

@@ -12,12 +12,16 @@
 /* Larger scenario files are refused: a scenario is a page of text. */
 #define YAML_FILE_MAX_BYTES (1024 * 1024)
 
+/* Lists and mappings nested deeper than this are refused before the
+ * document is built (a scenario needs 4 levels). */
+#define YAML_FILE_MAX_DEPTH 64
+
 /*
  * Read the file at path and parse its single YAML document into *doc.
  * Returns 0 with *doc holding a root node (caller frees it with
  * yaml_document_delete()), or -1 with *err filled and nothing to free:
- * the file is missing, unreadable, too large, empty, not valid YAML, or
- * holds more than one document.
+ * the file is missing, unreadable, too large, nested too deep, empty, not
+ * valid YAML, or holds more than one document.
  */
 int yaml_file_load(const char *path, yaml_document_t *doc,
 		   struct scenario_error *err);

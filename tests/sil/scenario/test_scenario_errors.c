@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "scenario/scenario.h"
@@ -103,6 +104,41 @@ static void test_yaml_syntax(void **state)
 	expect_error("syntax-utf8", ARENA "name: caf\xe9\n", 2, 10,
 		     "not readable as YAML text: incomplete UTF-8 octet "
 		     "sequence");
+}
+
+/* Text of n copies of c after prefix, in a buffer the caller frees. */
+static char *repeated(const char *prefix, char c, size_t n)
+{
+	size_t p = strlen(prefix);
+	char *text = malloc(p + n + 1);
+
+	assert_non_null(text);
+	memcpy(text, prefix, p);
+	memset(text + p, c, n);
+	text[p + n] = '\0';
+	return text;
+}
+
+/* Nesting beyond 64 levels is refused where it goes too deep, before the
+ * document is built (building it takes time growing with the square of
+ * the depth: these files took 44 s and about two hours). */
+static void test_nesting_too_deep(void **state)
+{
+	char *deep = repeated("arena: ", '[', 80000);
+	char *mib = repeated("", '[', 1024 * 1024);
+	char *ok = repeated("arena: ", '[', 63);
+
+	(void)state;
+	/* The root mapping is level 1, the 64th '[' (column 71) level 65. */
+	expect_error("deep-80000", deep, 1, 71,
+		     "nested more than 64 levels deep");
+	expect_error("deep-1mib", mib, 1, 65,
+		     "nested more than 64 levels deep");
+	/* 64 levels pass the depth check; the next error is the file's. */
+	expect_error("deep-64", ok, 2, 1, "YAML syntax error");
+	free(deep);
+	free(mib);
+	free(ok);
 }
 
 static void test_more_than_one_document(void **state)
@@ -412,6 +448,7 @@ int main(void)
 		cmocka_unit_test(test_unreadable_file),
 		cmocka_unit_test(test_empty_file),
 		cmocka_unit_test(test_yaml_syntax),
+		cmocka_unit_test(test_nesting_too_deep),
 		cmocka_unit_test(test_more_than_one_document),
 		cmocka_unit_test(test_not_a_mapping),
 		cmocka_unit_test(test_unknown_key),
