@@ -14,6 +14,10 @@ khepera_c11(sil_cli)
 add_executable(sil_run sil_run.c)
 target_link_libraries(sil_run PRIVATE sil_sim sil_cli)
 khepera_c11(sil_run)
+if(KHEPERA_SANITIZE)
+  # OSMesa's known leak must not turn a successful run into exit 1.
+  target_sources(sil_run PRIVATE lsan_suppressions.c)
+endif()
 
 add_executable(sil_bench sil_bench.c)
 target_link_libraries(sil_bench PRIVATE sil_sim)

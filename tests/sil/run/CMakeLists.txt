@@ -1,6 +1,8 @@
 # sil_run as a user runs it: command line, exit codes, results, determinism.
 khepera_test(test_cli test_cli.c LIBS sil_cli)
 khepera_c11(test_cli)
+khepera_test(test_progress test_progress.c LIBS sil_sim)
+khepera_c11(test_progress)
 
 set(check ${PROJECT_SOURCE_DIR}/cmake/run_and_check.cmake)
 set(scen ${PROJECT_SOURCE_DIR}/scenarios)
@@ -127,3 +129,9 @@ add_test(NAME sil_run_seed_with_blank_and_minus COMMAND ${CMAKE_COMMAND}
 add_test(NAME sil_run_lcm_log_fails COMMAND ${CMAKE_COMMAND}
          -DCMD=$<TARGET_FILE:sil_run>|${scen}/exp1.yaml|--until|2|--quiet|--lcm-log|/dev/full
          -DRC=3 "-DOUT=cannot write the LCM log: No space left on device" -P ${check})
+
+# A short successful run exits 0 with its summary, in the sanitizer build
+# too (sil_run carries OSMesa's leak suppression there itself).
+add_test(NAME sil_run_short_success COMMAND ${CMAKE_COMMAND}
+         -DCMD=$<TARGET_FILE:sil_run>|${CMAKE_CURRENT_SOURCE_DIR}/near_home.yaml|--quiet
+         -DRC=0 -DOUT=near_home:.success.*real.time -P ${check})
