@@ -10,8 +10,16 @@
  * made inside libOSMesa are suppressed, nothing of ours.
  */
 const char *__lsan_default_suppressions(void);
+const char *__lsan_default_options(void);
 
 const char *__lsan_default_suppressions(void)
 {
 	return "leak:libOSMesa.so\n";
+}
+
+/* Without this LeakSanitizer lists the suppressions it used after the
+ * summary line, which is meant to be the last line printed. */
+const char *__lsan_default_options(void)
+{
+	return "print_suppressions=0";
 }
