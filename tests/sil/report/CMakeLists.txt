@@ -3,7 +3,7 @@
 # parallel.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
-foreach(part json result atomic traj snapshot)
+foreach(part json result atomic traj snapshot out_dir)
   set(t test_report_${part})
   khepera_test(${t} ${t}.c report_test_util.c
                LIBS sil_report PkgConfig::LIBPNG m)
