@@ -98,7 +98,8 @@ int report_clean_dir(const char *dir, char *err, size_t len)
 			continue;
 		if (snprintf(path, sizeof(path), "%s/%s", dir, e->d_name) >=
 		    (int)sizeof(path)) {
-			report_errf(err, len, "%s in a %zu-byte folder name: %s",
+			report_errf(err, len,
+				    "%s in a %zu-byte folder name: %s",
 				    e->d_name, strlen(dir),
 				    strerror(ENAMETOOLONG));
 			ret = -1;

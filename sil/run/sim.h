@@ -83,7 +83,8 @@ void sim_destroy(struct sim *s);
  * Run until the object touches Home, the time limit, or *stop becomes
  * non-zero (stop may be NULL). Then, when out_dir is set, write the
  * trajectories, the overview image and, last, result.json (an interrupted
- * run too, marked so): a folder with result.json holds a complete set. Fills *out. A message for SIM_FAILED goes to err.
+ * run too, marked so): a folder with result.json holds a complete set.
+ * Fills *out. A message for SIM_FAILED goes to err.
  */
 void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	     struct sim_summary *out, char *err, size_t len);

@@ -136,14 +136,15 @@ static int check_depth(const char *path, const unsigned char *text,
 		switch (event.type) {
 		case YAML_SEQUENCE_START_EVENT:
 		case YAML_MAPPING_START_EVENT:
-			if (++depth > YAML_FILE_MAX_DEPTH) {
-				ret = scenario_error_set(
-					err, path, src_of_mark(event.start_mark),
-					"nested more than %d levels deep "
-					"(lists and mappings inside each "
-					"other)", YAML_FILE_MAX_DEPTH);
-				done = 1;
-			}
+			if (++depth <= YAML_FILE_MAX_DEPTH)
+				break;
+			ret = scenario_error_set(err, path,
+						 src_of_mark(event.start_mark),
+						 "nested more than %d levels "
+						 "deep (lists and mappings "
+						 "inside each other)",
+						 YAML_FILE_MAX_DEPTH);
+			done = 1;
 			break;
 		case YAML_SEQUENCE_END_EVENT:
 		case YAML_MAPPING_END_EVENT:
