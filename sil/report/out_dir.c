@@ -67,8 +67,8 @@ bool report_is_own_file(const char *name)
 	const char *pid;
 
 	/* NAME.tmp.<pid>: a temporary of a run that was killed. */
-	if (tmp && starts(tmp, ".tmp.", &pid) && all_digits(pid, strlen(pid),
-							   false))
+	if (tmp && starts(tmp, ".tmp.", &pid) &&
+	    all_digits(pid, strlen(pid), false))
 		n = (size_t)(tmp - name);
 	else if (tmp)
 		return false;

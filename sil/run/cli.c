@@ -63,16 +63,17 @@ static int parse_count(const char *opt, const char *s, unsigned long lo,
 	v = strtoul(s, &end, 10);
 	if (!isdigit((unsigned char)s[0]) || *end != '\0' || errno != 0 ||
 	    v < lo || v > hi) {
-		snprintf(err, len, "%s: '%s' is not a whole number from %lu "
-			 "to %lu", opt, s, lo, hi);
+		snprintf(err, len,
+			 "%s: '%s' is not a whole number from %lu to %lu", opt,
+			 s, lo, hi);
 		return -1;
 	}
 	*out = v;
 	return 0;
 }
 
-static int parse_seconds(const char *opt, const char *s, double lo,
-			 double hi, double *out, char *err, size_t len)
+static int parse_seconds(const char *opt, const char *s, double lo, double hi,
+			 double *out, char *err, size_t len)
 {
 	char *end;
 	double v;
@@ -81,8 +82,9 @@ static int parse_seconds(const char *opt, const char *s, double lo,
 	v = strtod(s, &end);
 	if (!starts_as_number(s) || *end != '\0' || errno != 0 ||
 	    !isfinite(v) || v <= 0.0) {
-		snprintf(err, len, "%s: '%s' is not a positive number of seconds",
-			 opt, s);
+		snprintf(err, len,
+			 "%s: '%s' is not a positive number of seconds", opt,
+			 s);
 		return -1;
 	}
 	if (v < lo || v > hi) {
@@ -116,8 +118,10 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		/* "-" alone may name a file; any other dash is an option. */
 		if (a[0] != '-' || a[1] == '\0') {
 			if (cli->scenario_path != NULL) {
-				snprintf(err, len, "one scenario only: '%s' and "
-					 "'%s'", cli->scenario_path, a);
+				snprintf(err, len,
+					 "one scenario only: '%s' and "
+					 "'%s'",
+					 cli->scenario_path, a);
 				return -1;
 			}
 			cli->scenario_path = a;
@@ -127,7 +131,8 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
 		    strcmp(a, "--lcm-url")) {
-			snprintf(err, len, "unknown option '%s' (see --help)", a);
+			snprintf(err, len, "unknown option '%s' (see --help)",
+				 a);
 			return -1;
 		}
 		if (v == NULL) {

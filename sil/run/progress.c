@@ -128,8 +128,8 @@ void progress_update(struct progress *p, double sim_s, double wall_s,
 			states[j].count++;
 	}
 	progress_format(line, sizeof(line), progress_columns(), sim_s,
-			p->until_s, wall_s > 0.0 ? sim_s / wall_s : 0.0,
-			states, n);
+			p->until_s, wall_s > 0.0 ? sim_s / wall_s : 0.0, states,
+			n);
 	fprintf(stderr, "\r%s\033[K", line);
 	fflush(stderr);
 	p->drawn = 1;

@@ -27,17 +27,25 @@ static void touch(const char *dir, const char *name)
 static void own_names(void **state)
 {
 	static const char *const own[] = {
-		"result.json", "object.csv", "overview.png", "robot_0.csv",
-		"robot_4095.csv", "snapshot_000060.png",
-		"snapshot_00000060.300.png", "result.json.tmp.1234",
-		"robot_3.csv.tmp.7", "snapshot_00000001.000.png.tmp.42",
+		"result.json",
+		"object.csv",
+		"overview.png",
+		"robot_0.csv",
+		"robot_4095.csv",
+		"snapshot_000060.png",
+		"snapshot_00000060.300.png",
+		"result.json.tmp.1234",
+		"robot_3.csv.tmp.7",
+		"snapshot_00000001.000.png.tmp.42",
 	};
 	static const char *const not_own[] = {
-		"notes.txt", "result.json.bak", "robot_.csv", "robot_x.csv",
-		"robot_1.csv.old", "robots.csv", "snapshot.png",
-		"snapshot_1a.png", "my_result.json", "result.json.tmp.",
-		"result.json.tmp.12x", "notes.txt.tmp.12", "overview.png~",
-		"object.csv.tmp.1.tmp.2",
+		"notes.txt",           "result.json.bak",
+		"robot_.csv",          "robot_x.csv",
+		"robot_1.csv.old",     "robots.csv",
+		"snapshot.png",        "snapshot_1a.png",
+		"my_result.json",      "result.json.tmp.",
+		"result.json.tmp.12x", "notes.txt.tmp.12",
+		"overview.png~",       "object.csv.tmp.1.tmp.2",
 	};
 	size_t i;
 
@@ -74,7 +82,8 @@ static void clean_fails_on_a_missing_folder(void **state)
 
 	(void)state;
 	assert_int_equal(report_clean_dir(REPORT_SCRATCH_DIR "/no/such", err,
-					  sizeof(err)), -1);
+					  sizeof(err)),
+			 -1);
 	assert_non_null(strstr(err, "cannot read folder"));
 	assert_non_null(strstr(err, "No such file or directory"));
 }
@@ -85,8 +94,9 @@ static void probe_leaves_nothing(void **state)
 	char err[256];
 
 	(void)state;
-	assert_int_equal(report_probe_dir(dir, "snapshot_00000060.300.png",
-					  err, sizeof(err)), 0);
+	assert_int_equal(report_probe_dir(dir, "snapshot_00000060.300.png", err,
+					  sizeof(err)),
+			 0);
 	assert_int_equal(count_entries(dir), 0);
 }
 
@@ -96,11 +106,13 @@ static void probe_fails_where_nothing_can_be_written(void **state)
 
 	(void)state;
 	assert_int_equal(report_probe_dir(REPORT_SCRATCH_DIR "/no/such",
-					  "result.json", err, sizeof(err)), -1);
+					  "result.json", err, sizeof(err)),
+			 -1);
 	assert_non_null(strstr(err, "cannot create"));
 	assert_non_null(strstr(err, "result.json.tmp."));
 	assert_int_equal(report_probe_dir("/proc/self", "result.json", err,
-					  sizeof(err)), -1);
+					  sizeof(err)),
+			 -1);
 	assert_non_null(strstr(err, "/proc/self/result.json.tmp."));
 }
 

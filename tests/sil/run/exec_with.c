@@ -25,7 +25,8 @@
 static int usage(FILE *to, int rc)
 {
 	fputs("usage: exec_with [--sigint-pending] [--file-size-limit BYTES] "
-	      "PROGRAM [ARGS...]\n", to);
+	      "PROGRAM [ARGS...]\n",
+	      to);
 	return rc;
 }
 

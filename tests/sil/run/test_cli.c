@@ -21,10 +21,25 @@ static int parse(int argc, const char **argv)
 
 static void every_option(void **state)
 {
-	const char *argv[] = { "sil_run", "scenarios/exp2.yaml", "--seed", "7",
-			       "--robots", "6", "--until", "90.5", "--out", "o",
-			       "--snapshot-every", "30", "--lcm-log", "l.log",
-			       "--lcm-url", "memq://", "--quiet" };
+	const char *argv[] = {
+		"sil_run",
+		"scenarios/exp2.yaml",
+		"--seed",
+		"7",
+		"--robots",
+		"6",
+		"--until",
+		"90.5",
+		"--out",
+		"o",
+		"--snapshot-every",
+		"30",
+		"--lcm-log",
+		"l.log",
+		"--lcm-url",
+		"memq://",
+		"--quiet"
+	};
 
 	(void)state;
 	assert_int_equal(parse(17, argv), 0);
@@ -109,43 +124,47 @@ static void mistakes_say_what_is_allowed(void **state)
 	const char *plus_robots[] = { "sil_run", "a.yaml", "--robots", "+4" };
 	const char *space_until[] = { "sil_run", "a.yaml", "--until", " 5" };
 	const char *minus_zero[] = { "sil_run", "a.yaml", "--until", "-0" };
-	const char *many_robots[] = { "sil_run", "a.yaml", "--robots",
-				      "4097" };
+	const char *many_robots[] = { "sil_run", "a.yaml", "--robots", "4097" };
 	const char *huge_until[] = { "sil_run", "a.yaml", "--until", "1e17" };
-	const char *huge_snap[] = { "sil_run", "a.yaml", "--out", "o",
-				    "--snapshot-every", "1e308" };
-	const char *tiny_snap[] = { "sil_run", "a.yaml", "--out", "o",
-				    "--snapshot-every", "0.001" };
+	const char *huge_snap[] = { "sil_run", "a.yaml",           "--out",
+				    "o",       "--snapshot-every", "1e308" };
+	const char *tiny_snap[] = { "sil_run", "a.yaml",           "--out",
+				    "o",       "--snapshot-every", "0.001" };
 
 	(void)state;
 	expect_error(3, dash_x, "unknown option '-x'");
 	expect_error(3, dash_x_first, "unknown option '-x'");
-	expect_error(4, space_minus_seed, "--seed: ' -18446744073709551615' "
+	expect_error(4, space_minus_seed,
+		     "--seed: ' -18446744073709551615' "
 		     "is not a whole number from 0 to 4294967295");
 	expect_error(4, space_seed, "--seed: ' 5'");
 	expect_error(4, space_minus_robots, "--robots: ' -4'");
 	expect_error(4, plus_robots, "--robots: '+4'");
 	expect_error(4, space_until, "--until: ' 5'");
 	expect_error(4, minus_zero, "--until: '-0'");
-	expect_error(4, many_robots, "--robots: '4097' is not a whole number "
+	expect_error(4, many_robots,
+		     "--robots: '4097' is not a whole number "
 		     "from 1 to 4096");
 	expect_error(4, huge_until, "--until: '1e17' is more than 1e+07 s");
-	expect_error(6, huge_snap, "--snapshot-every: '1e308' is more than "
+	expect_error(6, huge_snap,
+		     "--snapshot-every: '1e308' is more than "
 		     "1e+07 s");
-	expect_error(6, tiny_snap, "--snapshot-every: '0.001' is less than "
+	expect_error(6, tiny_snap,
+		     "--snapshot-every: '0.001' is less than "
 		     "0.01 s");
 }
 
 /* The largest values allowed are taken. */
 static void limits_are_allowed(void **state)
 {
-	const char *argv[] = { "sil_run", "a.yaml", "--robots", "4096",
-			       "--until", "1e7", "--out", "o",
-			       "--snapshot-every", "0.01", "--seed",
-			       "4294967295", "-" };
+	const char *argv[] = { "sil_run", "a.yaml",  "--robots",
+			       "4096",    "--until", "1e7",
+			       "--out",   "o",       "--snapshot-every",
+			       "0.01",    "--seed",  "4294967295",
+			       "-" };
 
 	(void)state;
-	assert_int_equal(parse(13, argv), -1);	/* "-" is a second path */
+	assert_int_equal(parse(13, argv), -1); /* "-" is a second path */
 	assert_int_equal(parse(12, argv), 0);
 	assert_int_equal(cli.robots, 4096);
 	assert_true(cli.until_s == 1e7);

@@ -28,7 +28,7 @@ static void everything_fits(void **state)
 	n = progress_format(line, sizeof(line), 160, 12.5, 3600, 30.14,
 			    exp2_like, 5);
 	assert_string_equal(line, "    12.5 / 3600 s    30.1x  p/so:4 g/efo:2 "
-			    "p/mao:3 cho:1 g/d:2");
+				  "p/mao:3 cho:1 g/d:2");
 	assert_int_equal(n, strlen(line));
 }
 
@@ -67,8 +67,7 @@ static void tiny_terminal_cuts_the_line(void **state)
 	progress_format(line, sizeof(line), 11, 12.5, 3600, 30.14, exp2_like,
 			5);
 	assert_string_equal(line, "    12.5 /");
-	progress_format(line, sizeof(line), 0, 12.5, 3600, 30.14, exp2_like,
-			5);
+	progress_format(line, sizeof(line), 0, 12.5, 3600, 30.14, exp2_like, 5);
 	assert_string_equal(line, "");
 }
 
@@ -93,6 +92,6 @@ int main(void)
 		cmocka_unit_test(small_buffer),
 	};
 
-	return cmocka_run_group_tests_name("sil_run progress line", tests,
-					   NULL, NULL);
+	return cmocka_run_group_tests_name("sil_run progress line", tests, NULL,
+					   NULL);
 }
