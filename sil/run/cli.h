@@ -8,12 +8,17 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* --robots at most: the scenario's SCENARIO_MAX_ROBOTS (sil_run.c checks
+ * that they agree; cli.c stays free of the scenario library). */
+#define CLI_MAX_ROBOTS 4096
 /* --until and --snapshot-every at most: the scenario's largest time limit
  * (beyond it the step count would overflow its arithmetic). */
 #define CLI_MAX_SECONDS 1e7
 /* --snapshot-every at least: snapshots named by the millisecond
  * (report_snapshot_name()) then always get a file each. */
 #define CLI_MIN_SNAPSHOT_EVERY_S 0.01
+/* Most --set options one command line may give. */
+#define CLI_MAX_SETS 128
 
 struct cli {
 	const char *scenario_path;
@@ -27,6 +32,10 @@ struct cli {
 	const char *lcm_url;
 	int quiet;
 	int help;
+	int print_params;   /* --print-params: print them, run nothing */
+	const char *preset; /* --preset NAME, NULL: the scenario's */
+	size_t set_count;   /* --set NAME=VALUE, in order */
+	const char *sets[CLI_MAX_SETS];
 };
 
 /*

@@ -1,7 +1,10 @@
 # sil_run as a user runs it: command line, exit codes, results, determinism.
 khepera_test(test_cli test_cli.c LIBS sil_cli)
 khepera_c11(test_cli)
-khepera_test(test_progress test_progress.c LIBS sil_sim)
+# progress.c alone, with the firmware (for state names) on the test HAL.
+khepera_test(test_progress test_progress.c ${PROJECT_SOURCE_DIR}/sil/run/progress.c
+             LIBS firmware fake_hal)
+target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/sil)
 khepera_c11(test_progress)
 
 set(check ${PROJECT_SOURCE_DIR}/cmake/run_and_check.cmake)
