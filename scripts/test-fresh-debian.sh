@@ -119,7 +119,7 @@ cleanup() {
 	local i status=$?
 	trap - EXIT INT TERM HUP
 	for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do
-		umount "${mounted[i]}" 2>/dev/null ||
+		umount -R "${mounted[i]}" 2>/dev/null ||
 			umount -l "${mounted[i]}" 2>/dev/null ||
 			echo "test-fresh-debian: cannot unmount ${mounted[i]}" >&2
 	done
@@ -167,6 +167,16 @@ for m in proc sys dev; do
 	esac || fail_setup "cannot mount /$m in $root"
 	mounted+=("$root/$m")
 done
+# A real machine has its cgroups mounted (systemd does it); slurmd, which
+# the campaign tool's Slurm test starts, refuses to run without them.
+# rslave: unmounting our copy must never reach the host's mounts.
+if mountpoint -q /sys/fs/cgroup; then
+	mount --rbind /sys/fs/cgroup "$root/sys/fs/cgroup" ||
+		fail_setup "cannot mount /sys/fs/cgroup in $root"
+	mounted+=("$root/sys/fs/cgroup")
+	mount --make-rslave "$root/sys/fs/cgroup" ||
+		fail_setup "cannot make $root/sys/fs/cgroup a slave mount"
+fi
 
 echo "test-fresh-debian: running .ci/run in the fresh root"
 status=0
