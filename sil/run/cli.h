@@ -8,6 +8,15 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* --robots at most: the scenario's SCENARIO_MAX_ROBOTS (sil_run.c checks
+ * that they agree; cli.c stays free of the scenario library). */
+#define CLI_MAX_ROBOTS 4096
+/* --until and --snapshot-every at most: the scenario's largest time limit
+ * (beyond it the step count would overflow its arithmetic). */
+#define CLI_MAX_SECONDS 1e7
+/* --snapshot-every at least: snapshots named by the millisecond
+ * (report_snapshot_name()) then always get a file each. */
+#define CLI_MIN_SNAPSHOT_EVERY_S 0.01
 /* Most --set options one command line may give. */
 #define CLI_MAX_SETS 128
 

@@ -290,6 +290,46 @@ void sim_destroy(struct sim *s)
 	free(s);
 }
 
+/* The longest file name the run will write into its --out folder. */
+static void longest_out_name(const struct sim *s, char *name, size_t size)
+{
+	const double until = s->opt.until_s > 0.0 ? s->opt.until_s :
+						    s->sc->sim.time_limit_s;
+	char candidate[REPORT_SNAPSHOT_NAME_MAX];
+
+	snprintf(name, size, "%s", "result.json");
+	snprintf(candidate, sizeof(candidate), "robot_%zu.csv",
+		 s->robots > 0 ? s->robots - 1 : 0);
+	if (strlen(candidate) > strlen(name))
+		snprintf(name, size, "%s", candidate);
+	if (s->opt.snapshot_every_s > 0.0) {
+		if (strlen("overview.png") > strlen(name))
+			snprintf(name, size, "%s", "overview.png");
+		report_snapshot_name(until, candidate);
+		if (strlen(candidate) > strlen(name))
+			snprintf(name, size, "%s", candidate);
+	}
+}
+
+/*
+ * Make the --out folder, check that the run's longest file name can be
+ * written there, and remove an earlier run's files from it.
+ */
+static int prepare_out_dir(const struct sim *s, char *err, size_t len)
+{
+	char name[64], why[1024];
+	const char *dir = s->opt.out_dir;
+
+	longest_out_name(s, name, sizeof(name));
+	if (report_make_dir(dir, why, sizeof(why)) != 0 ||
+	    report_probe_dir(dir, name, why, sizeof(why)) != 0 ||
+	    report_clean_dir(dir, why, sizeof(why)) != 0) {
+		snprintf(err, len, "--out folder cannot be used: %s", why);
+		return -1;
+	}
+	return 0;
+}
+
 struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 		       char *err, size_t len)
 {
@@ -329,8 +369,7 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	}
 
 	/* A bad --out folder fails now, not after an hour of simulation. */
-	if (s->opt.out_dir != NULL &&
-	    report_make_dir(s->opt.out_dir, err, len) != 0)
+	if (s->opt.out_dir != NULL && prepare_out_dir(s, err, len) != 0)
 		goto fail;
 	if (s->opt.out_dir != NULL && s->opt.snapshot_every_s > 0.0) {
 		s->gif = report_animation_open(s->opt.out_dir, err, len);
@@ -426,8 +465,9 @@ static void firmware_part(void *arg, unsigned part)
 			fw_step(&s->fw[i], sensor_bus_hal(s->bus, i));
 }
 
-/* Sample every robot's sensors and hand them over the bus. */
-static int publish_sensors(struct sim *s, int with_image)
+/* Sample every robot's sensors and hand them over the bus. On failure,
+ * err says which part failed and why. */
+static int publish_sensors(struct sim *s, int with_image, char *err, size_t len)
 {
 	const struct scenario_camera *cam = &s->sc->sensors.camera;
 	struct sensor_sample smp;
@@ -438,8 +478,12 @@ static int publish_sensors(struct sim *s, int with_image)
 	if (with_image) {
 		if (camera_rig_render_parts(s->rig, world_scene(s->world), NULL,
 					    s->lines, s->threads,
-					    run_camera_parts, s) != 0)
+					    run_camera_parts, s) != 0) {
+			snprintf(err, len,
+				 "camera: OSMesa could not render "
+				 "the robots' views");
 			return -1;
+		}
 		s->image_sequence++;
 		charge(s, SIM_PHASE_CAMERA, &mark);
 	}
@@ -455,10 +499,16 @@ static int publish_sensors(struct sim *s, int with_image)
 		memcpy(smp.ir, s->ir[i], sizeof(smp.ir));
 		memcpy(smp.sonar_cm, s->sonar[i], sizeof(smp.sonar_cm));
 		smp.rgb = s->lines + i * (size_t)cam->width_px * 3;
-		if (sensor_bus_publish(s->bus, i, &smp) != 0)
+		if (sensor_bus_publish(s->bus, i, &smp) != 0) {
+			snprintf(err, len, "sensor bus, robot %zu: %s", i,
+				 sensor_bus_error(s->bus));
 			return -1;
+		}
 	}
 	rc = sensor_bus_deliver(s->bus) < 0 ? -1 : 0;
+	if (rc != 0)
+		snprintf(err, len, "sensor bus, delivery: %s",
+			 sensor_bus_error(s->bus));
 	charge(s, SIM_PHASE_BUS, &mark);
 	return rc;
 }
@@ -621,8 +671,7 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.fault_count = fault_count;
 	r.faults = faults;
 
-	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
-		goto out;
+	/* result.json last: it is the mark of a complete set of results. */
 	if (report_traj_write(s->traj, s->opt.out_dir, err, len) != 0)
 		goto out;
 	if (write_replay(s, sum, err, len) != 0)
@@ -636,6 +685,8 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	    report_overview_write(s->opt.out_dir, world_scene(s->world),
 				  s->traj, s->guide_at, s->guide_count, err,
 				  len) != 0)
+		goto out;
+	if (report_write_result(s->opt.out_dir, &r, err, len) != 0)
 		goto out;
 	rc = 0;
 out:
@@ -678,6 +729,7 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 	const long last_step = lround(until / dt);
 	struct progress prog;
 	double start = wall_clock_s(), t = 0.0, mark;
+	char why[512];
 	long k;
 
 	memset(out, 0, sizeof(*out));
@@ -694,11 +746,9 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 		sim_faults_update(s->faults, t);
 		if (k % fw_every == 0) {
 			sensor_bus_set_time(s->bus, t);
-			if (publish_sensors(s, k % image_every == 0) != 0) {
-				snprintf(err, len,
-					 "t=%.2f s: camera or sensor "
-					 "bus failed",
-					 t);
+			if (publish_sensors(s, k % image_every == 0, why,
+					    sizeof(why)) != 0) {
+				snprintf(err, len, "t=%.2f s: %s", t, why);
 				out->outcome = SIM_FAILED;
 				break;
 			}

@@ -4,7 +4,7 @@
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 find_package(GIF REQUIRED)
 
-foreach(part json result atomic traj snapshot replay animation)
+foreach(part json result atomic traj snapshot replay animation out_dir)
   set(t test_report_${part})
   khepera_test(${t} ${t}.c report_test_util.c
                LIBS sil_report PkgConfig::LIBPNG GIF::GIF m)
