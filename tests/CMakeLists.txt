@@ -62,7 +62,7 @@ if(KHEPERA_PLATFORM STREQUAL "sil")
                    ${PROJECT_SOURCE_DIR}/sil)
   set_tests_properties(cppcheck_is_clean PROPERTIES LABELS no-sanitize)
   # No if(EXISTS): a renamed folder must fail the build, not drop its tests.
-  foreach(part scenario world camera bus report run replay)
+  foreach(part common scenario world camera bus report run replay)
     add_subdirectory(sil/${part})
   endforeach()
   # sil_campaign (Python, Debian's /usr/bin/python3): its unit tests with

@@ -14,6 +14,7 @@
 
 #include "bus/sensor_bus.h"
 #include "camera/camera.h"
+#include "common/splitmix64.h"
 #include "fw.h"
 #include "report/animation.h"
 #include "report/report.h"
@@ -260,10 +261,7 @@ static uint64_t robot_seed(uint32_t seed, size_t robot, uint64_t salt)
 {
 	uint64_t z = ((uint64_t)seed << 32) ^ (uint64_t)robot ^ salt;
 
-	z += 0x9e3779b97f4a7c15ull;
-	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-	return z ^ (z >> 31);
+	return splitmix64_next(&z);
 }
 
 void sim_destroy(struct sim *s)

@@ -4,6 +4,7 @@
  */
 #include <math.h>
 
+#include "common/splitmix64.h"
 #include "world.h"
 
 void world_rng_seed(struct world_rng *rng, uint64_t seed)
@@ -11,22 +12,9 @@ void world_rng_seed(struct world_rng *rng, uint64_t seed)
 	rng->state = seed;
 }
 
-/* splitmix64: one add and a bijective mix, full period 2^64. */
-static uint64_t rng_next(struct world_rng *rng)
-{
-	uint64_t z;
-
-	rng->state += UINT64_C(0x9e3779b97f4a7c15);
-	z = rng->state;
-	z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-	z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
-	return z ^ (z >> 31);
-}
-
 double world_rng_uniform(struct world_rng *rng)
 {
-	/* the top 53 bits fill a double's mantissa exactly */
-	return (double)(rng_next(rng) >> 11) * 0x1.0p-53;
+	return splitmix64_unit(splitmix64_next(&rng->state));
 }
 
 double world_rng_gaussian(struct world_rng *rng)
