@@ -18,16 +18,6 @@
 #define ROBOTS 8
 #define STEPS 1500
 
-static struct world *make_world(struct scenario *sc)
-{
-	char err[256] = "";
-	struct world *w = world_create(sc, err, sizeof(err));
-
-	if (!w)
-		fail_msg("world_create: %s", err);
-	return w;
-}
-
 /* Eight robots crowding round the object: plenty of contacts. */
 static struct scenario *crowd(void)
 {
@@ -83,7 +73,7 @@ static int same_state(struct world *a, struct world *b)
 static void test_identical_bit_for_bit(void **state)
 {
 	struct scenario *sc = crowd();
-	struct world *a = make_world(sc), *b = make_world(sc);
+	struct world *a = wts_make_world(sc), *b = wts_make_world(sc);
 	struct world_rng ca, cb, na, nb;
 	struct world_pose start = world_object_pose(a);
 	int s;
@@ -125,7 +115,7 @@ static void test_identical_bit_for_bit(void **state)
 static void test_different_commands_part(void **state)
 {
 	struct scenario *sc = crowd();
-	struct world *a = make_world(sc), *b = make_world(sc);
+	struct world *a = wts_make_world(sc), *b = wts_make_world(sc);
 	struct world_rng ca, cb;
 	int s;
 

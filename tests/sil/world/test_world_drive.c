@@ -19,16 +19,6 @@ struct fixture {
 	struct world *w;
 };
 
-static struct world *make_world(struct scenario *sc)
-{
-	char err[256] = "";
-	struct world *w = world_create(sc, err, sizeof(err));
-
-	if (!w)
-		fail_msg("world_create: %s", err);
-	return w;
-}
-
 static int setup(void **state)
 {
 	static struct fixture f;
@@ -37,7 +27,7 @@ static int setup(void **state)
 	f.sc->robots.poses[0].x = 2.0;
 	f.sc->robots.poses[0].y = 5.0;
 	f.sc->robots.poses[0].yaw = 0.0;
-	f.w = make_world(f.sc);
+	f.w = wts_make_world(f.sc);
 	*state = &f;
 	return 0;
 }
@@ -197,7 +187,7 @@ static void test_interior_wall_stops_robot(void **state)
 	wts_add_wall(sc, 3.0, 1.0, 3.0, 5.0); /* faces at x = 2.975, 3.025 */
 	sc->robots.poses[0].x = 2.0;
 	sc->robots.poses[0].y = 3.0;
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_set_wheels(w, 0, 600, 600);
 	run(w, 8.0);
 	p = world_robot_pose(w, 0);

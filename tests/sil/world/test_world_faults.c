@@ -23,15 +23,12 @@ struct fixture {
 static int setup(void **state)
 {
 	static struct fixture f;
-	char err[256] = "";
 
 	f.sc = wts_new(10.0, 10.0, 1);
 	f.sc->robots.poses[0].x = 2.0;
 	f.sc->robots.poses[0].y = 5.0;
 	f.sc->robots.poses[0].yaw = 0.0;
-	f.w = world_create(f.sc, err, sizeof(err));
-	if (!f.w)
-		fail_msg("world_create: %s", err);
+	f.w = wts_make_world(f.sc);
 	*state = &f;
 	return 0;
 }

@@ -18,16 +18,6 @@
 #define WALL_X 4.0 /* the east boundary wall's inner face */
 #define DEG (3.14159265358979323846 / 180.0) /* one degree */
 
-static struct world *make_world(struct scenario *sc)
-{
-	char err[256] = "";
-	struct world *w = world_create(sc, err, sizeof(err));
-
-	if (!w)
-		fail_msg("world_create: %s", err);
-	return w;
-}
-
 static void test_curve_points(void **state)
 {
 	static const double m[] = { 0.0,    0.018, 0.036, 0.0675,
@@ -102,7 +92,7 @@ static void test_wall_distances(void **state)
 	static const unsigned sensors[] = { HAL_IR_FRONT_LEFT, HAL_IR_LEFT_45,
 					    HAL_IR_RIGHT_90, HAL_IR_BACK };
 	struct scenario *sc = wts_new(4.0, 4.0, 1);
-	struct world *w = make_world(sc);
+	struct world *w = wts_make_world(sc);
 	struct world_rng rng;
 	size_t s, k;
 
@@ -134,7 +124,7 @@ static void test_wall_distances(void **state)
 static void test_oblique_sensor(void **state)
 {
 	struct scenario *sc = wts_new(4.0, 4.0, 1);
-	struct world *w = make_world(sc);
+	struct world *w = wts_make_world(sc);
 	struct world_rng rng;
 	double a = world_ir_angle(HAL_IR_LEFT_45);
 	double gap = 0.04; /* from the sensor's mount to the wall, along x */
@@ -172,7 +162,7 @@ static void test_open_space_ambient(void **state)
 	sc->robots.poses[0].x = 2.0;
 	sc->robots.poses[0].y = 2.0;
 	sc->robots.poses[0].yaw = 0.3;
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 5);
 	for (i = 0; i < HAL_IR_COUNT; i++) {
 		struct stats st = read_stats(w, 0, i, &rng);
@@ -209,7 +199,7 @@ static void test_other_robot_seen_self_never(void **state)
 	sc->robots.poses[1].y = 2.0 +
 				(2 * KHEPERA_RADIUS_M + 0.02) *
 					sin(world_ir_angle(HAL_IR_LEFT_90));
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 6);
 	left = read_stats(w, 0, HAL_IR_LEFT_90, &rng);
 	right = read_stats(w, 0, HAL_IR_RIGHT_90, &rng);
@@ -245,7 +235,7 @@ static void test_object_and_home_seen(void **state)
 	sc->robots.poses[1] = (struct scenario_pose){
 		1.0, 3.0 - 0.25 - 0.05 - KHEPERA_RADIUS_M, DEG * 90.0, { 0, 0 }
 	};
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 8);
 	assert_true(fabs(read_stats(w, 0, HAL_IR_BACK, &rng).mean -
 			 world_ir_curve(0.03)) < 0.05 * world_ir_curve(0.03));
@@ -258,7 +248,7 @@ static void test_object_and_home_seen(void **state)
 static void test_bad_robot_reads_zero(void **state)
 {
 	struct scenario *sc = wts_new(4.0, 4.0, 1);
-	struct world *w = make_world(sc);
+	struct world *w = wts_make_world(sc);
 	struct world_rng rng;
 	uint16_t ir[HAL_IR_COUNT];
 	unsigned i;

@@ -16,16 +16,6 @@
 #define DT 0.01
 #define OBJ_R 0.225
 
-static struct world *make_world(struct scenario *sc)
-{
-	char err[256] = "";
-	struct world *w = world_create(sc, err, sizeof(err));
-
-	if (!w)
-		fail_msg("world_create: %s", err);
-	return w;
-}
-
 static void run(struct world *w, double seconds)
 {
 	int steps = (int)lround(seconds / DT), i;
@@ -44,7 +34,7 @@ static void test_still_when_untouched(void **state)
 	sc->object.x = 3.0;
 	sc->object.y = 3.0;
 	sc->robots.poses[0] = (struct scenario_pose){ 1.0, 1.0, 0.0, { 0, 0 } };
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_set_wheels(w, 0, 400, 380); /* a robot busy elsewhere */
 	run(w, 5.0);
 	p = world_object_pose(w);
@@ -78,7 +68,7 @@ static double push(size_t n, double mass, int16_t pwm, double seconds)
 		sc->robots.poses[i].y = 2.0 + dy;
 		sc->robots.poses[i].yaw = 0.0;
 	}
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	for (i = 0; i < n; i++)
 		world_set_wheels(w, i, pwm, pwm);
 	run(w, seconds);
@@ -131,7 +121,7 @@ static void test_at_home_when_rims_touch(void **state)
 	sc->object.y = 3.0;
 	hx = sc->home.x;
 	hy = sc->home.y;
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	assert_false(world_object_at_home(w));
 	world_place_object(w, (struct world_pose){ hx - touch - 0.01, hy, 0 });
 	assert_false(world_object_at_home(w));
@@ -167,7 +157,7 @@ static void test_pushed_into_home(void **state)
 		sc->robots.poses[i].x = 2.0 - sqrt(reach * reach - dy * dy);
 		sc->robots.poses[i].y = 2.0 + dy;
 	}
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	for (i = 0; i < 3; i++)
 		world_set_wheels(w, i, 440, 440);
 	while (!world_object_at_home(w) && steps < 1000) {

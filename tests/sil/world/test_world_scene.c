@@ -19,7 +19,6 @@ static void test_scene_contents(void **state)
 	struct scenario *sc = wts_new(8.0, 6.0, 2);
 	const struct scene *s;
 	struct world *w;
-	char err[256];
 	size_t i, hit_wall = 0, hit_block = 0;
 
 	(void)state;
@@ -37,8 +36,7 @@ static void test_scene_contents(void **state)
 		(struct scenario_pose){ 5.0, 1.0, -2.0, { 0, 0 } };
 	sc->home.x = 0.6;
 	sc->home.y = 5.0;
-	w = world_create(sc, err, sizeof(err));
-	assert_non_null(w);
+	w = wts_make_world(sc);
 
 	s = world_scene(w);
 	assert_true(s->arena_width == 8.0 && s->arena_height == 6.0);

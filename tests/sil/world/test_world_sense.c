@@ -18,16 +18,6 @@
 #define ROBOTS 60
 #define THREADS 3
 
-static struct world *make_world(struct scenario *sc)
-{
-	char err[256] = "";
-	struct world *w = world_create(sc, err, sizeof(err));
-
-	if (!w)
-		fail_msg("world_create: %s", err);
-	return w;
-}
-
 /* Every robot read both ways with equal noise sources: equal numbers and
  * equal draws. Returns how many sonar echoes there were (the test must see
  * things for the comparison to mean anything). */
@@ -71,7 +61,7 @@ static void test_crowd_matches_ode_queries(void **state)
 	wts_add_wall(sc, 2.0, 2.0, 5.0, 4.5); /* rotated */
 	wts_add_wall(sc, 6.0, 1.0, 6.0, 5.0); /* upright */
 	wts_add_wall(sc, 7.0, 6.0, 8.5, 6.2);
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	s = world_sensing_create(w, THREADS);
 	assert_non_null(s);
 	world_rng_seed(&place, 7);
@@ -119,7 +109,7 @@ static void test_front_sonar_range_to_wall(void **state)
 	sc->object.y = 5.5;
 	sc->home.x = 0.5;
 	sc->home.y = 0.5;
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	s = world_sensing_create(w, 1);
 	assert_non_null(s);
 	world_place_robot(w, 0, p);

@@ -15,16 +15,6 @@
 #define READS 200
 #define DEG (3.14159265358979323846 / 180.0)
 
-static struct world *make_world(struct scenario *sc)
-{
-	char err[256] = "";
-	struct world *w = world_create(sc, err, sizeof(err));
-
-	if (!w)
-		fail_msg("world_create: %s", err);
-	return w;
-}
-
 struct stats {
 	double mean, sd;
 	int no_echo;
@@ -77,7 +67,7 @@ static void test_wall_ranges(void **state)
 	sc->home.x = 0.5;
 	sc->home.y = 0.5;
 	sc->object.y = 5.5;
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 11);
 	s = front_at(w, 1.0, &rng);
 	assert_int_equal(s.no_echo, 0);
@@ -108,7 +98,7 @@ static void test_side_sensors(void **state)
 	sc->home.x = 0.5;
 	sc->home.y = 0.5;
 	sc->object.y = 5.5;
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 12);
 	/* facing north, the east wall 1.5 m to the right */
 	world_place_robot(w, 0,
@@ -140,7 +130,7 @@ static void test_no_echo_in_open(void **state)
 
 	(void)state;
 	sc->robots.poses[0] = (struct scenario_pose){ 6.0, 6.0, 0.2, { 0, 0 } };
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 13);
 	for (k = 0; k < 50; k++) {
 		int16_t cm[HAL_SONAR_COUNT];
@@ -170,7 +160,7 @@ static void test_sees_object(void **state)
 	sc->robots.poses[0] = (struct scenario_pose){
 		3.0 - 0.225 - 0.8 - KHEPERA_RADIUS_M, 3.0, 0.0, { 0, 0 }
 	};
-	w = make_world(sc);
+	w = wts_make_world(sc);
 	world_rng_seed(&rng, 14);
 	assert_true(fabs(read_stats(w, HAL_SONAR_FRONT, &rng).mean - 80.0) <
 		    0.5);

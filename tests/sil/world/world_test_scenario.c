@@ -59,3 +59,13 @@ void wts_free(struct scenario *sc)
 {
 	scenario_free(sc);
 }
+
+struct world *wts_make_world(const struct scenario *sc)
+{
+	char err[256] = "";
+	struct world *w = world_create(sc, err, sizeof(err));
+
+	if (!w)
+		fail_msg("world_create: %s", err);
+	return w;
+}

@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "scenario/scenario.h"
+#include "world/world.h"
 
 /*
  * An open width x height arena with robots robots, all at (1, 1) yaw 0
@@ -23,5 +24,12 @@ void wts_add_wall(struct scenario *sc, double x0, double y0, double x1,
 		  double y1);
 
 void wts_free(struct scenario *sc);
+
+/*
+ * The world of scenario sc (world_create()). Never NULL: fails the test
+ * with world_create()'s message. The caller owns the world (world_destroy())
+ * and sc, which must outlive the world.
+ */
+struct world *wts_make_world(const struct scenario *sc);
 
 #endif /* WORLD_TEST_SCENARIO_H */
