@@ -77,6 +77,25 @@ struct fw_params {
 	float guide_centred_frac;  /* a guide stands only where the corridor
 				      correction is below this share of
 				      corridor_centre_rad */
+
+	/* Issue #10: each behaviour switched off by 0 (the thesis's
+	 * controller); docs/firmware.md, "Crowds, resting and repair". */
+	float rest_s;             /* a pusher that cannot help walks away
+				     for rest_s..2 rest_s; 0 = never rests */
+	uint8_t rest_crowd_robots;/* this many robots in front of the object
+				     make an approach crowded */
+	float rest_near_frac;     /* ... judged once the object is this wide */
+	float trail_repair_s;     /* a pusher at the object that has seen no
+				     goal for trail_repair_s..2x goes back to
+				     Guide Mode; 0 = never */
+	float guide_wait_max_s;   /* a guide that has not seen the object
+				     this long explores again; 0 = never */
+	uint8_t abandon_max;      /* after this many abandons in a row a
+				     would-be guide stands anyway; 0 = always
+				     abandon (thesis) */
+	uint8_t keep_goal;        /* 1: a circling pusher that sees the goal
+				     slip behind the object approaches there
+				     at once; 0 = circle the drawn time */
 };
 
 /* The defaults documented in docs/firmware.md. */

@@ -38,7 +38,7 @@ enum guide_event {
 	GUIDE_EVENT_COUNT
 };
 
-#define GUIDE_TRANSITION_COUNT 15
+#define GUIDE_TRANSITION_COUNT 16
 
 extern const struct fsm_table guide_table;
 
@@ -49,6 +49,7 @@ struct guide_ctx {
 	double goal_seen_s;
 	float object_bearing;
 	int8_t turn_dir;
+	uint8_t abandons; /* line-of-sight abandons since it last stood */
 };
 
 enum guide_outcome {
@@ -58,6 +59,10 @@ enum guide_outcome {
 
 void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 		 const struct fw_params *p, double now_s);
+
+/* Skip to Check Home & Object at now_s, as a robot that has just reached
+ * the object (a pusher re-forming the trail); call after guide_reset(). */
+void guide_start_at_object(struct guide_ctx *ctx, double now_s);
 
 /* One tick, as obp_step(). The shell colour is part of cmd: orange from
  * Light & Turn until Done. */

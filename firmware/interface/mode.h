@@ -21,10 +21,12 @@ enum mode_event {
 	MODE_EV_SAW_NEITHER,
 	MODE_EV_GUIDE_DONE,      /* a guide joins the pushers */
 	MODE_EV_SEARCH_GAVE_UP,  /* a pusher found no object for too long */
+	MODE_EV_TRAIL_LOST,      /* a pusher at the object saw no goal for
+				    too long: re-form the trail from there */
 	MODE_EVENT_COUNT
 };
 
-#define MODE_TRANSITION_COUNT 6
+#define MODE_TRANSITION_COUNT 7
 
 extern const struct fsm_table mode_table;
 

@@ -17,6 +17,8 @@ enum obp_state {
 	OBP_CHECK_FOR_GOAL,
 	OBP_PUSH_OBJECT,
 	OBP_MOVE_AROUND_OBJECT,
+	OBP_REST,              /* ours (thesis's future work): out of the way */
+	OBP_TRAIL_LOST,        /* ours: hand over to Guide Mode (final) */
 	OBP_STATE_COUNT
 };
 
@@ -28,10 +30,14 @@ enum obp_event {
 	OBP_EV_GOAL_OCCLUDED,  /* a whole turn at the object saw no goal */
 	OBP_EV_GOAL_VISIBLE,
 	OBP_EV_TIMEOUT,
+	OBP_EV_CROWDED,        /* robots already in front of the object, or
+				  driving into one */
+	OBP_EV_TRAIL_LOST,     /* no goal seen for too long, at the object */
+	OBP_EV_GOAL_HIDDEN,    /* circling, the goal slipped behind it */
 	OBP_EVENT_COUNT
 };
 
-#define OBP_TRANSITION_COUNT 12
+#define OBP_TRANSITION_COUNT 17
 
 extern const struct fsm_table obp_table;
 
@@ -40,13 +46,17 @@ struct obp_ctx {
 	struct walk_ctx walk;
 	double state_limit_s;  /* this state's drawn duration */
 	double object_seen_s;  /* last time the object was in view */
+	double goal_seen_s;    /* ... and Home or a guide */
+	double goal_by_object_s; /* ... a goal beside the object's edge */
+	double repair_after_s; /* no goal this long: the trail is lost */
 	float object_bearing;  /* where it was then */
 	int8_t circle_dir;     /* +1 keep the object on the left, -1 right */
 };
 
 enum obp_outcome {
 	OBP_CONTINUE = 0,
-	OBP_GAVE_UP /* searched longer than params.search_timeout_s */
+	OBP_GAVE_UP, /* searched longer than params.search_timeout_s */
+	OBP_REPAIR_TRAIL /* reached OBP_TRAIL_LOST: switch to Guide Mode */
 };
 
 /* Start Push Mode in Search Object at time now_s. */

@@ -39,6 +39,10 @@ struct percept {
 	uint8_t goal_is_home;
 	uint8_t robot_seen;            /* any green blob */
 	uint8_t robot_in_line_of_sight;/* a green blob over the goal, nearer */
+	uint8_t robots_before_object;  /* green blobs over the object's span
+					  (with los_margin_px), nearer */
+	uint8_t robot_ahead;           /* one of them covers the image's
+					  centre: driving into a robot */
 	uint8_t object_reached;        /* touching, object centred and wide */
 };
 

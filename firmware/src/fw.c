@@ -71,12 +71,25 @@ static void decide(struct fw *fw, const struct percept *pc)
 		check_home_object(fw, pc);
 		break;
 	case MODE_PUSH:
-		if (obp_step(&fw->obp, &fw->rng, &fw->params, pc,
-			     &fw->command) == OBP_GAVE_UP) {
+		switch (obp_step(&fw->obp, &fw->rng, &fw->params, pc,
+				 &fw->command)) {
+		case OBP_GAVE_UP:
 			fsm_dispatch(&mode_table, &fw->mode.rec,
 				     MODE_EV_SEARCH_GAVE_UP, pc->now_s);
 			guide_reset(&fw->guide, &fw->rng, &fw->params,
 				    pc->now_s);
+			break;
+		case OBP_REPAIR_TRAIL:
+			/* At the object already: Guide Mode from its check
+			 * (thesis Fig. 3.3), which re-forms the trail. */
+			fsm_dispatch(&mode_table, &fw->mode.rec,
+				     MODE_EV_TRAIL_LOST, pc->now_s);
+			guide_reset(&fw->guide, &fw->rng, &fw->params,
+				    pc->now_s);
+			guide_start_at_object(&fw->guide, pc->now_s);
+			break;
+		default:
+			break;
 		}
 		break;
 	case MODE_GUIDE:

@@ -77,5 +77,13 @@ struct fw_params fw_params_default(void)
 	p.corridor_sonar_max_m = 2.5f;
 	p.guide_centred_frac = 0.33f;
 	p.guide_wall_clearance_m = 0.6f;
+
+	p.rest_s = 30.0f;
+	p.rest_crowd_robots = 2;
+	p.rest_near_frac = 0.5f;
+	p.trail_repair_s = 120.0f;
+	p.guide_wait_max_s = 900.0f;
+	p.abandon_max = 3;
+	p.keep_goal = 1;
 	return p;
 }

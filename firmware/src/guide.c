@@ -43,6 +43,7 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT },
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_LIGHT_AND_TURN },
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE },
+	{ GUIDE_LIGHT_AND_TURN, GUIDE_EV_TIMEOUT, GUIDE_EXPLORE_FOR_OBJECT },
 };
 
 static int object_lost(const struct guide_ctx *ctx, const struct fsm_io *io)
@@ -209,7 +210,10 @@ static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 	const struct guide_ctx *ctx = c;
 	const struct percept *pc = io->pc;
 
-	if (pc->goal.visible && pc->robot_in_line_of_sight)
+	/* The thesis abandons every time; after abandon_max abandons in a
+	 * row the robot stands anyway, or a crowd would starve the trail. */
+	if (pc->goal.visible && pc->robot_in_line_of_sight &&
+	    (io->p->abandon_max == 0 || ctx->abandons < io->p->abandon_max))
 		return GUIDE_EV_ROBOT_IN_SIGHT;
 	if (pc->now_s - ctx->goal_seen_s > io->p->target_lost_s)
 		return GUIDE_EV_GOAL_LOST;
@@ -240,6 +244,20 @@ static void light_entry(void *c, const struct fsm_io *io)
 	struct guide_ctx *ctx = c;
 
 	ctx->turn_dir = fw_rng_sign(io->rng);
+}
+
+/* A guide that has not seen the object for guide_wait_max_s: the object
+ * went another way, or the trail broke. Find out: look for it again. */
+static uint8_t light_event(const void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+
+	if (io->pc->object.visible)
+		return GUIDE_EV_OBJECT_SEEN;
+	return io->p->guide_wait_max_s > 0.0f &&
+		       io->pc->now_s - ctx->object_seen_s >
+			       io->p->guide_wait_max_s ?
+		       GUIDE_EV_TIMEOUT : FSM_NO_EVENT;
 }
 
 static void light_act(void *c, const struct fsm_io *io)
@@ -306,7 +324,7 @@ static const struct fsm_state guide_states[] = {
 	[GUIDE_LIGHT_AND_TURN] = {
 		.name = "guide/light-and-turn",
 		.on_entry = light_entry,
-		.pick_event = object_seen_event,
+		.pick_event = light_event,
 		.act = light_act,
 	},
 	[GUIDE_FOLLOW_OBJECT] = {
@@ -342,8 +360,27 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->goal_seen_s = now_s;
 	ctx->object_bearing = 0.0f;
 	ctx->turn_dir = 1;
+	ctx->abandons = 0;
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
+}
+
+void guide_start_at_object(struct guide_ctx *ctx, double now_s)
+{
+	fsm_reset(&ctx->rec, GUIDE_CHECK_HOME_OBJECT, now_s);
+	ctx->object_seen_s = now_s;
+}
+
+/* After a transition: an abandon counts, standing as a guide clears. */
+static void count_abandons(struct guide_ctx *ctx)
+{
+	const struct fsm_transition *t =
+		&guide_table.transitions[ctx->rec.last_transition];
+
+	if (t->event == GUIDE_EV_ROBOT_IN_SIGHT && ctx->abandons < UINT8_MAX)
+		ctx->abandons++;
+	else if (t->event == GUIDE_EV_PLACED)
+		ctx->abandons = 0;
 }
 
 enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
@@ -352,6 +389,7 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 			      struct fw_command *cmd)
 {
 	const struct fsm_io io = { rng, p, pc, cmd };
+	uint32_t before;
 
 	if (pc->object.visible) {
 		ctx->object_seen_s = pc->now_s;
@@ -359,6 +397,9 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 	}
 	if (pc->goal.visible)
 		ctx->goal_seen_s = pc->now_s;
+	before = ctx->rec.transition_count;
 	fsm_step(&guide_table, &ctx->rec, ctx, &io);
+	if (ctx->rec.transition_count != before)
+		count_abandons(ctx);
 	return ctx->rec.state == GUIDE_DONE ? GUIDE_JOIN_PUSH : GUIDE_CONTINUE;
 }

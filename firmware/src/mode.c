@@ -18,6 +18,7 @@ static const char *const mode_event_names[] = {
 	[MODE_EV_SAW_NEITHER] = "saw-neither",
 	[MODE_EV_GUIDE_DONE] = "guide-done",
 	[MODE_EV_SEARCH_GAVE_UP] = "search-gave-up",
+	[MODE_EV_TRAIL_LOST] = "trail-lost",
 };
 
 /* docs/firmware.md, "Top level (thesis Fig. 3.2)": one line per row. */
@@ -28,6 +29,7 @@ static const struct fsm_transition mode_transitions[] = {
 	{ MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_NEITHER, MODE_GUIDE },
 	{ MODE_GUIDE, MODE_EV_GUIDE_DONE, MODE_PUSH },
 	{ MODE_PUSH, MODE_EV_SEARCH_GAVE_UP, MODE_GUIDE },
+	{ MODE_PUSH, MODE_EV_TRAIL_LOST, MODE_GUIDE },
 };
 
 FSM_STATIC_CHECK(mode_states_named,

@@ -15,6 +15,12 @@
 #define APPROACH_SLOWDOWN_OFFSET 1.2f
 #define APPROACH_MIN_SHARE 0.33f
 
+/* Keeping the goal (ours): a goal seen within this many pixels of the
+ * object's edge, and gone within this time while the object stays in
+ * view, went behind the object. */
+#define KEEP_GOAL_EDGE_PX 6
+#define KEEP_GOAL_WINDOW_S 0.5
+
 static const char *const obp_event_names[] = {
 	[OBP_EV_OBJECT_SEEN] = "object-seen",
 	[OBP_EV_OBJECT_LOST] = "object-lost",
@@ -23,6 +29,9 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_GOAL_OCCLUDED] = "goal-occluded",
 	[OBP_EV_GOAL_VISIBLE] = "goal-visible",
 	[OBP_EV_TIMEOUT] = "timeout",
+	[OBP_EV_CROWDED] = "crowded",
+	[OBP_EV_TRAIL_LOST] = "trail-lost",
+	[OBP_EV_GOAL_HIDDEN] = "goal-hidden",
 };
 
 /* docs/firmware.md, "Push Mode": one line per row there. */
@@ -39,6 +48,11 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_PUSH_OBJECT, OBP_EV_CONTACT_LOST, OBP_APPROACH_OBJECT },
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_TIMEOUT, OBP_APPROACH_OBJECT },
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT },
+	{ OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST },
+	{ OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST },
+	{ OBP_REST, OBP_EV_TIMEOUT, OBP_SEARCH_OBJECT },
+	{ OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST },
+	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT },
 };
 
 /* Time since the object was last in view is over the limit. */
@@ -84,10 +98,28 @@ static void search_act(void *c, const struct fsm_io *io)
 
 /* ---- Approach Object ------------------------------------------------ */
 
+/* Resting is on (rest_s and rest_crowd_robots both non-zero). */
+static int resting_on(const struct fw_params *p)
+{
+	return p->rest_s > 0.0f && p->rest_crowd_robots > 0;
+}
+
+/* Close to the object with robots already in front of it on this side:
+ * one more would only crowd them (the thesis's resting algorithm). */
+static int crowded_approach(const struct fw_params *p,
+			    const struct percept *pc)
+{
+	return resting_on(p) && pc->object.visible &&
+	       pc->object.width_frac >= p->rest_near_frac &&
+	       pc->robots_before_object >= p->rest_crowd_robots;
+}
+
 static uint8_t approach_event(const void *c, const struct fsm_io *io)
 {
 	const struct obp_ctx *ctx = c;
 
+	if (crowded_approach(io->p, io->pc))
+		return OBP_EV_CROWDED;
 	if (io->pc->object_reached)
 		return OBP_EV_OBJECT_REACHED;
 	if (object_lost(ctx, io))
@@ -129,10 +161,19 @@ static void approach_act(void *c, const struct fsm_io *io)
 
 static uint8_t check_event(const void *c, const struct fsm_io *io)
 {
+	const struct obp_ctx *ctx = c;
+
 	if (io->pc->goal.visible)
 		return OBP_EV_GOAL_VISIBLE;
-	return in_state(c, io) >= io->p->scan_duration_s ?
-		       OBP_EV_GOAL_OCCLUDED : FSM_NO_EVENT;
+	if (in_state(ctx, io) < io->p->scan_duration_s)
+		return FSM_NO_EVENT;
+	/* No goal from anywhere near the object for minutes: no trail
+	 * leads here (its last guide joined, or the object was pushed off
+	 * it). Re-form it from here rather than push blind. */
+	if (io->p->trail_repair_s > 0.0f &&
+	    io->pc->now_s - ctx->goal_seen_s > ctx->repair_after_s)
+		return OBP_EV_TRAIL_LOST;
+	return OBP_EV_GOAL_OCCLUDED;
 }
 
 static void check_act(void *c, const struct fsm_io *io)
@@ -152,6 +193,9 @@ static uint8_t push_event(const void *c, const struct fsm_io *io)
 		return OBP_EV_GOAL_VISIBLE;
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
+	/* Pushing a robot, not the object: step back, rest. */
+	if (resting_on(io->p) && pc->robot_ahead)
+		return OBP_EV_CROWDED;
 	if (pc->object.visible && !pc->front_contact &&
 	    pc->object.width_frac < io->p->object_reached_frac)
 		return OBP_EV_CONTACT_LOST;
@@ -185,9 +229,16 @@ static void move_around_entry(void *c, const struct fsm_io *io)
 static uint8_t move_around_event(const void *c, const struct fsm_io *io)
 {
 	const struct obp_ctx *ctx = c;
+	const struct percept *pc = io->pc;
 
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
+	/* The goal just went behind the object: this is the side to push
+	 * from (Chen et al.'s occlusion), no need to circle on. */
+	if (io->p->keep_goal && pc->object.visible && !pc->goal.visible &&
+	    ctx->goal_by_object_s >= ctx->rec.entered_s &&
+	    pc->now_s - ctx->goal_by_object_s <= KEEP_GOAL_WINDOW_S)
+		return OBP_EV_GOAL_HIDDEN;
 	return in_state(ctx, io) > ctx->state_limit_s ? OBP_EV_TIMEOUT :
 							FSM_NO_EVENT;
 }
@@ -219,6 +270,49 @@ static void move_around_act(void *c, const struct fsm_io *io)
 		     p->cruise_pwm, 1, io->cmd);
 }
 
+/* ---- Rest: step back and walk away, out of the pushers' way ------- */
+
+static void rest_entry(void *c, const struct fsm_io *io)
+{
+	struct obp_ctx *ctx = c;
+	const struct fw_params *p = io->p;
+	double now_s = io->pc->now_s;
+
+	ctx->state_limit_s = fw_rng_range(io->rng, p->rest_s,
+					  2.0f * p->rest_s);
+	motion_walk_reset(&ctx->walk, io->rng, p, now_s);
+	/* After backing off, a half turn puts the object behind. */
+	ctx->walk.turn_dir = fw_rng_sign(io->rng);
+	ctx->walk.phase_end_s = now_s + p->move_around_backoff_s +
+				0.5 * p->scan_duration_s;
+}
+
+static uint8_t rest_event(const void *c, const struct fsm_io *io)
+{
+	const struct obp_ctx *ctx = c;
+
+	return in_state(ctx, io) > ctx->state_limit_s ? OBP_EV_TIMEOUT :
+							FSM_NO_EVENT;
+}
+
+static void rest_act(void *c, const struct fsm_io *io)
+{
+	struct obp_ctx *ctx = c;
+
+	if (in_state(ctx, io) < io->p->move_around_backoff_s) {
+		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
+		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
+		return;
+	}
+	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
+}
+
+static void stop_act(void *c, const struct fsm_io *io)
+{
+	(void)c;
+	motion_stop(io->cmd);
+}
+
 static const struct fsm_state obp_states[] = {
 	[OBP_SEARCH_OBJECT] = {
 		.name = "push/search-object",
@@ -247,6 +341,16 @@ static const struct fsm_state obp_states[] = {
 		.pick_event = move_around_event,
 		.act = move_around_act,
 	},
+	[OBP_REST] = {
+		.name = "push/rest",
+		.on_entry = rest_entry,
+		.pick_event = rest_event,
+		.act = rest_act,
+	},
+	[OBP_TRAIL_LOST] = {
+		.name = "push/trail-lost",
+		.act = stop_act,
+	},
 };
 
 FSM_STATIC_CHECK(obp_states_counted,
@@ -263,11 +367,28 @@ const struct fsm_table obp_table = {
 	obp_event_names, OBP_EVENT_COUNT,
 };
 
+/* The goal in view right beside (or over) the object's span. */
+static int goal_by_object(const struct percept *pc)
+{
+	return pc->object.visible &&
+	       (int)pc->goal.first_px <=
+		       (int)pc->object.last_px + KEEP_GOAL_EDGE_PX &&
+	       (int)pc->goal.last_px + KEEP_GOAL_EDGE_PX >=
+		       (int)pc->object.first_px;
+}
+
 void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	       const struct fw_params *p, double now_s)
 {
 	fsm_reset(&ctx->rec, OBP_SEARCH_OBJECT, now_s);
 	ctx->object_seen_s = now_s;
+	ctx->goal_seen_s = now_s;
+	ctx->goal_by_object_s = -1.0;
+	/* Drawn only when on: switched off, the random numbers (and so
+	 * every run) are those of the controller without it. */
+	ctx->repair_after_s = p->trail_repair_s > 0.0f ?
+		fw_rng_range(rng, p->trail_repair_s, 2.0f * p->trail_repair_s) :
+		0.0;
 	ctx->object_bearing = 0.0f;
 	ctx->circle_dir = 1;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
@@ -283,7 +404,14 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 		ctx->object_seen_s = pc->now_s;
 		ctx->object_bearing = pc->object.bearing_rad;
 	}
+	if (pc->goal.visible) {
+		ctx->goal_seen_s = pc->now_s;
+		if (goal_by_object(pc))
+			ctx->goal_by_object_s = pc->now_s;
+	}
 	fsm_step(&obp_table, &ctx->rec, ctx, &io);
+	if (ctx->rec.state == OBP_TRAIL_LOST)
+		return OBP_REPAIR_TRAIL;
 
 	if (ctx->rec.state == OBP_SEARCH_OBJECT && p->search_timeout_s > 0.0f &&
 	    fsm_time_in_state(&ctx->rec, pc->now_s) > p->search_timeout_s)

@@ -129,6 +129,33 @@ static int robot_blocks_goal(const struct fw_params *p,
 	return 0;
 }
 
+/* The robots standing between this one and the object: how many, and
+ * whether one covers the centre of the view (what a pusher drives into). */
+static void robots_before(struct percept *pc, const struct fw_params *p,
+			  const struct hal_camera_frame *f)
+{
+	float centre = 0.5f * (float)(f->width_px - 1);
+	int i;
+
+	for (i = 0; i < f->blob_count[HAL_COLOUR_GREEN] &&
+		    i < HAL_CAMERA_MAX_BLOBS; i++) {
+		const struct hal_blob *b = &f->blobs[HAL_COLOUR_GREEN][i];
+		struct percept_target r;
+
+		if ((int)b->last_px + p->los_margin_px <
+			    (int)pc->object.first_px ||
+		    (int)b->first_px >
+			    (int)pc->object.last_px + p->los_margin_px)
+			continue;
+		fill_target(&r, f, b, p->robot_diameter_m);
+		if (!(r.distance_m < pc->object.distance_m))
+			continue;
+		pc->robots_before_object++;
+		if ((float)b->first_px <= centre && (float)b->last_px >= centre)
+			pc->robot_ahead = 1;
+	}
+}
+
 void percept_update(struct percept *pc, const struct fw_params *p,
 		    const uint16_t ir[HAL_IR_COUNT],
 		    const int16_t sonar_cm[HAL_SONAR_COUNT],
@@ -181,6 +208,9 @@ void percept_update(struct percept *pc, const struct fw_params *p,
 			p->abandon_on_any_robot ?
 				pc->robot_seen :
 				(uint8_t)robot_blocks_goal(p, frame, &pc->goal);
+
+	if (pc->object.visible)
+		robots_before(pc, p, frame);
 
 	/* Reached a short way off, before touching: a robot on the goal's
 	 * side that touched the object would already be pushing it the

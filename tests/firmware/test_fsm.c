@@ -90,7 +90,8 @@ static void tables_are_well_formed(void **state)
 }
 
 /* Every state of every table can be left, except Guide Mode's Done, which
- * hands over to Push Mode. */
+ * hands over to Push Mode, and Push Mode's Trail Lost, which hands over to
+ * Guide Mode (docs/firmware.md). */
 static void only_done_is_final(void **state)
 {
 	size_t t, s, i;
@@ -104,7 +105,8 @@ static void only_done_is_final(void **state)
 
 			for (i = 0; i < tb->transition_count; i++)
 				leaves |= tb->transitions[i].from == s;
-			if (tb == &guide_table && s == GUIDE_DONE)
+			if ((tb == &guide_table && s == GUIDE_DONE) ||
+			    (tb == &obp_table && s == OBP_TRAIL_LOST))
 				assert_false(leaves);
 			else if (!leaves)
 				fail_msg("%s: %s cannot be left", tb->name,

@@ -416,6 +416,101 @@ static void follow_object_arrival_edges(void **state)
 	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE);
 }
 
+/* ---- Ours (issue #10; docs/firmware.md "Crowds, resting and repair") */
+
+/* Home 5 m off with a robot right in front of it, nearer. */
+static void see_home_blocked(void)
+{
+	fake_hal_clear_blobs(&r.hal);
+	see_home_at(5.0f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 1.0f);
+}
+
+/* Fig. 3.4's abandon, but not for ever: abandon_max (3) abandons in a
+ * row, then the would-be guide stands anyway (row 11, placed), and
+ * standing clears the count. */
+static void abandons_are_capped(void **state)
+{
+	int i;
+
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	for (i = 0; i < 3; i++) {
+		fsm_reset(&r.fw.guide.rec, GUIDE_APPROACH_GOAL, r.hal.time_s);
+		see_home_blocked();
+		rig_step(&r, 0.05);
+		expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+		       GUIDE_EXPLORE_FOR_OBJECT);
+	}
+	assert_int_equal(r.fw.guide.abandons, 3);
+	fsm_reset(&r.fw.guide.rec, GUIDE_APPROACH_GOAL, r.hal.time_s);
+	see_home_blocked();
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	see_home_at(r.fw.params.guide_spacing_home_m - 0.8f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 1.0f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+	assert_int_equal(r.fw.guide.abandons, 0);
+}
+
+/* abandon_max = 0 is the thesis's rule: abandon every time. */
+static void abandon_max_zero_always_abandons(void **state)
+{
+	int i;
+
+	(void)state;
+	r.fw.params.abandon_max = 0;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	for (i = 0; i < 6; i++) {
+		fsm_reset(&r.fw.guide.rec, GUIDE_APPROACH_GOAL, r.hal.time_s);
+		see_home_blocked();
+		rig_step(&r, 0.05);
+		expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+		       GUIDE_EXPLORE_FOR_OBJECT);
+	}
+}
+
+/* guide_table row 15: a guide that has not seen the object for
+ * guide_wait_max_s (900 s) goes back to looking for it; at 900 s not
+ * yet. */
+static void guide_waiting_too_long_explores(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_LIGHT_AND_TURN);
+	rig_at(&r, 900.0);
+	stays(GUIDE_LIGHT_AND_TURN);
+	rig_at(&r, 900.05);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_TIMEOUT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+	assert_false(fw_is_guide(&r.fw));
+}
+
+/* The object seen restarts the wait; guide_wait_max_s = 0 waits for
+ * ever. */
+static void guide_wait_restarts_and_can_be_off(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	see_object_at(4.0f);
+	rig_at(&r, 500.0);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 502.05);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_LIGHT_AND_TURN);
+	rig_at(&r, 1400.0);
+	stays(GUIDE_LIGHT_AND_TURN);
+	rig_at(&r, 1400.05);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_TIMEOUT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
+
+	rig_put_guide(&r, GUIDE_LIGHT_AND_TURN);
+	r.fw.params.guide_wait_max_s = 0.0f;
+	rig_at(&r, 10000.0);
+	stays(GUIDE_LIGHT_AND_TURN);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -455,6 +550,11 @@ int main(void)
 		cmocka_unit_test_setup(follow_loses_object, setup),
 		cmocka_unit_test_setup(follow_object_arrives, setup),
 		cmocka_unit_test_setup(follow_object_arrival_edges, setup),
+		cmocka_unit_test_setup(abandons_are_capped, setup),
+		cmocka_unit_test_setup(abandon_max_zero_always_abandons, setup),
+		cmocka_unit_test_setup(guide_waiting_too_long_explores, setup),
+		cmocka_unit_test_setup(guide_wait_restarts_and_can_be_off,
+				       setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

@@ -139,6 +139,26 @@ static void pushers_can_search_forever(void **state)
 	assert_int_equal(r.fw.obp.rec.state, OBP_SEARCH_OBJECT);
 }
 
+/* docs/firmware.md mode_table row 6 (ours, issue #10): a pusher whose
+ * check at the object ends with no goal seen for its repair time goes
+ * back to Guide Mode from the object, in Check Home & Object (thesis
+ * Fig. 3.3: from there it explores for a goal and re-forms the trail). */
+static void pusher_with_no_trail_turns_guide_at_the_object(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	r.fw.obp.repair_after_s = 120.0;
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 118.0);
+	rig_at(&r, 121.0);
+	expect(MODE_PUSH, MODE_EV_TRAIL_LOST, MODE_GUIDE);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_CHECK_HOME_OBJECT);
+	assert_string_equal(fw_state_name(&r.fw), "guide/check-home-object");
+	/* Its check still sees no goal: it explores for one. */
+	rig_at(&r, 124.0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_GOAL);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -159,6 +179,8 @@ int main(void)
 		cmocka_unit_test_setup(pusher_that_finds_nothing_turns_explorer,
 				       setup),
 		cmocka_unit_test_setup(pushers_can_search_forever, setup),
+		cmocka_unit_test_setup(
+			pusher_with_no_trail_turns_guide_at_the_object, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

@@ -259,6 +259,213 @@ static void search_ignores_goal(void **state)
 	stays(OBP_SEARCH_OBJECT);
 }
 
+/* ---- Ours (issue #10; docs/firmware.md "Crowds, resting and repair") */
+
+/* The object 0.75 m off: more than rest_near_frac (0.5) of the view,
+ * less than reached (0.8). */
+static void see_object_near(void)
+{
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
+}
+
+static void see_robot_before_object(float bearing_rad)
+{
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, bearing_rad, 0.128f,
+			    0.45f);
+}
+
+/* obp_table row 12 (the thesis's resting algorithm, §5.2.1): near the
+ * object with rest_crowd_robots (2) robots already in front of it: rest.
+ * One robot is no crowd. */
+static void approach_to_a_crowded_side_rests(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	see_object_near();
+	see_robot_before_object(0.15f);
+	rig_step(&r, 0.05);
+	stays(OBP_APPROACH_OBJECT);
+	see_robot_before_object(-0.15f);
+	rig_step(&r, 0.05);
+	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+}
+
+/* The crowd is judged only near the object (from rest_near_frac on), and
+ * never when resting is off (rest_s = 0 or rest_crowd_robots = 0). */
+static void no_rest_far_off_or_when_off(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 1.5f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.05f, 0.128f, 0.6f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, -0.05f, 0.128f, 0.6f);
+	rig_step(&r, 0.05);
+	stays(OBP_APPROACH_OBJECT);
+
+	fake_hal_clear_blobs(&r.hal);
+	see_object_near();
+	see_robot_before_object(0.15f);
+	see_robot_before_object(-0.15f);
+	r.fw.params.rest_s = 0.0f;
+	rig_step(&r, 0.05);
+	stays(OBP_APPROACH_OBJECT);
+	r.fw.params.rest_s = 30.0f;
+	r.fw.params.rest_crowd_robots = 0;
+	rig_step(&r, 0.05);
+	stays(OBP_APPROACH_OBJECT);
+}
+
+/* obp_table row 13: pushing a robot (one right ahead, nearer than the
+ * object), not the object: rest. One beside the line is no reason. */
+static void pushing_a_robot_rests(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	see_object_touching();
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.45f, 0.128f, 0.25f);
+	rig_step(&r, 0.05);
+	stays(OBP_PUSH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.25f);
+	rig_step(&r, 0.05);
+	expect(OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+}
+
+/* obp_table row 14: a rest lasts a time drawn in rest_s..2 rest_s
+ * (30..60 s): it backs off first, then walks; at the drawn time not yet
+ * over, a tick later it searches for the object again. */
+static void rest_ends_in_search(void **state)
+{
+	double limit;
+
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	see_object_near();
+	see_robot_before_object(0.15f);
+	see_robot_before_object(-0.15f);
+	rig_at(&r, 10.0);
+	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+	limit = r.fw.obp.state_limit_s;
+	assert_true(limit >= 30.0 && limit < 60.0);
+	/* Backing away from the crowd. */
+	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 10.0 + limit);
+	stays(OBP_REST);
+	rig_at(&r, 10.0 + limit + 0.05);
+	expect(OBP_REST, OBP_EV_TIMEOUT, OBP_SEARCH_OBJECT);
+}
+
+/* obp_table row 15: a check at the object that ends with no goal seen
+ * for the drawn repair time (trail_repair_s..2x, 120..240 s): the trail
+ * is lost, hand over to Guide Mode. Exactly at the limit it still
+ * pushes (row 4). */
+static void check_with_no_goal_for_long_loses_the_trail(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	assert_true(r.fw.obp.repair_after_s >= 120.0 &&
+		    r.fw.obp.repair_after_s < 240.0);
+	r.fw.obp.repair_after_s = 120.0;
+	see_object_touching();
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 117.0);
+	rig_at(&r, 120.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 120.0);
+	rig_at(&r, 123.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST);
+}
+
+/* A goal seen restarts the repair clock; trail_repair_s = 0 never
+ * repairs. */
+static void goal_seen_keeps_the_trail(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	r.fw.obp.repair_after_s = 120.0;
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 100.0);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
+	rig_at(&r, 100.05);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE,
+	       OBP_MOVE_AROUND_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_touching();
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 200.0);
+	rig_at(&r, 203.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+
+	r.fw.params.trail_repair_s = 0.0f;
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 1000.0);
+	rig_at(&r, 1003.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+}
+
+/* The object 1 m off, 0.35 rad left: it spans px 0..47. */
+static void see_object_while_circling(void)
+{
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.35f, 0.45f, 1.0f);
+}
+
+/* obp_table row 16 (Chen et al.'s occlusion, kept): circling, the goal
+ * seen right by the object's edge is gone the next moment while the
+ * object stays in view: it went behind the object, this is the side to
+ * push from: approach now. */
+static void circling_sees_goal_go_behind_the_object(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_MOVE_AROUND_OBJECT);
+	see_object_while_circling();
+	rig_at(&r, 1.5);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 50, 53);
+	rig_at(&r, 1.55);
+	stays(OBP_MOVE_AROUND_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_while_circling();
+	rig_at(&r, 1.6);
+	expect(OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN,
+	       OBP_APPROACH_OBJECT);
+}
+
+/* A goal that leaves the view far from the object's edge, one seen
+ * before the circling began, one gone longer than half a second ago, or
+ * keep_goal = 0: circle on. */
+static void circling_keeps_circling_otherwise(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_MOVE_AROUND_OBJECT);
+	see_object_while_circling();
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
+	rig_at(&r, 1.5);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_while_circling();
+	rig_at(&r, 1.55);
+	stays(OBP_MOVE_AROUND_OBJECT);
+
+	/* Seen by the edge, but at 2.0, and the state re-entered at 2.1. */
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 50, 53);
+	rig_at(&r, 2.0);
+	fsm_reset(&r.fw.obp.rec, OBP_MOVE_AROUND_OBJECT, 2.1);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_while_circling();
+	rig_at(&r, 2.15);
+	stays(OBP_MOVE_AROUND_OBJECT);
+
+	/* Seen by the edge at 3.0, gone only from 3.55 on. */
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 50, 53);
+	rig_at(&r, 3.0);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_while_circling();
+	rig_at(&r, 3.55);
+	stays(OBP_MOVE_AROUND_OBJECT);
+
+	r.fw.params.keep_goal = 0;
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 50, 53);
+	rig_at(&r, 4.0);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_while_circling();
+	rig_at(&r, 4.05);
+	stays(OBP_MOVE_AROUND_OBJECT);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -285,6 +492,16 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(move_around_loses_object, setup),
 		cmocka_unit_test_setup(search_ignores_goal, setup),
+		cmocka_unit_test_setup(approach_to_a_crowded_side_rests, setup),
+		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup),
+		cmocka_unit_test_setup(pushing_a_robot_rests, setup),
+		cmocka_unit_test_setup(rest_ends_in_search, setup),
+		cmocka_unit_test_setup(
+			check_with_no_goal_for_long_loses_the_trail, setup),
+		cmocka_unit_test_setup(goal_seen_keeps_the_trail, setup),
+		cmocka_unit_test_setup(circling_sees_goal_go_behind_the_object,
+				       setup),
+		cmocka_unit_test_setup(circling_keeps_circling_otherwise, setup),
 		/* Last: it reads what the tests above covered. */
 		cmocka_unit_test(every_transition_is_tested),
 	};

@@ -97,6 +97,37 @@ static void sonar_sides_and_nearest(void **state)
 	assert_true(pc.sonar_side_min_m < 0.0f);
 }
 
+/* docs/firmware.md "Crowds, resting and repair": the robots counted in
+ * front of the object are green blobs over its span that look nearer;
+ * one over the image's centre is the robot a pusher drives into. */
+static void robots_before_the_object(void **state)
+{
+	(void)state;
+	/* The object 0.75 m ahead spans about px 35..92. */
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
+	/* In front of it, off centre. */
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, 0.2f, 0.128f, 0.45f);
+	/* Over its span but farther: behind it. */
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, -0.2f, 0.128f, 1.5f);
+	/* Near, but well beside the object. */
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, 0.48f, 0.128f, 0.45f);
+	sense();
+	assert_int_equal(pc.robots_before_object, 1);
+	assert_false(pc.robot_ahead);
+
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.4f);
+	sense();
+	assert_int_equal(pc.robots_before_object, 2);
+	assert_true(pc.robot_ahead);
+
+	/* No object in view: nothing is in front of it. */
+	fake_hal_init(&h);
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.4f);
+	sense();
+	assert_int_equal(pc.robots_before_object, 0);
+	assert_false(pc.robot_ahead);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -105,6 +136,7 @@ int main(void)
 		cmocka_unit_test_setup(goal_is_home_before_any_guide, setup),
 		cmocka_unit_test_setup(nearest_guide_is_the_widest, setup),
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
+		cmocka_unit_test_setup(robots_before_the_object, setup),
 	};
 
 	return cmocka_run_group_tests_name("perception", tests, NULL, NULL);
