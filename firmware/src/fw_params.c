@@ -78,12 +78,16 @@ struct fw_params fw_params_default(void)
 	p.guide_centred_frac = 0.33f;
 	p.guide_wall_clearance_m = 0.6f;
 
-	p.rest_s = 30.0f;
+	/* Issue #10's behaviours, all off: none improved the 10-seed tuning
+	 * runs (docs/experiments.md). The values tried: rest_s 30,
+	 * trail_repair_s 120, guide_wait_max_s 900, abandon_max 3,
+	 * keep_goal 1. */
+	p.rest_s = 0.0f;
 	p.rest_crowd_robots = 2;
 	p.rest_near_frac = 0.5f;
-	p.trail_repair_s = 120.0f;
-	p.guide_wait_max_s = 900.0f;
-	p.abandon_max = 3;
-	p.keep_goal = 1;
+	p.trail_repair_s = 0.0f;
+	p.guide_wait_max_s = 0.0f;
+	p.abandon_max = 0;
+	p.keep_goal = 0;
 	return p;
 }

@@ -418,6 +418,17 @@ static void follow_object_arrival_edges(void **state)
 
 /* ---- Ours (issue #10; docs/firmware.md "Crowds, resting and repair") */
 
+/* The abandon cap and the guide's wait are off by default
+ * (docs/firmware.md); these tests switch them on at the values tried. */
+static int setup_on(void **state)
+{
+	(void)state;
+	rig_init(&r);
+	r.fw.params.abandon_max = 3;
+	r.fw.params.guide_wait_max_s = 900.0f;
+	return 0;
+}
+
 /* Home 5 m off with a robot right in front of it, nearer. */
 static void see_home_blocked(void)
 {
@@ -550,11 +561,11 @@ int main(void)
 		cmocka_unit_test_setup(follow_loses_object, setup),
 		cmocka_unit_test_setup(follow_object_arrives, setup),
 		cmocka_unit_test_setup(follow_object_arrival_edges, setup),
-		cmocka_unit_test_setup(abandons_are_capped, setup),
-		cmocka_unit_test_setup(abandon_max_zero_always_abandons, setup),
-		cmocka_unit_test_setup(guide_waiting_too_long_explores, setup),
+		cmocka_unit_test_setup(abandons_are_capped, setup_on),
+		cmocka_unit_test_setup(abandon_max_zero_always_abandons, setup_on),
+		cmocka_unit_test_setup(guide_waiting_too_long_explores, setup_on),
 		cmocka_unit_test_setup(guide_wait_restarts_and_can_be_off,
-				       setup),
+				       setup_on),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

@@ -146,6 +146,7 @@ static void pushers_can_search_forever(void **state)
 static void pusher_with_no_trail_turns_guide_at_the_object(void **state)
 {
 	(void)state;
+	r.fw.params.trail_repair_s = 120.0f; /* off by default */
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	r.fw.obp.repair_after_s = 120.0;
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);

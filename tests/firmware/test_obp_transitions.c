@@ -261,6 +261,33 @@ static void search_ignores_goal(void **state)
 
 /* ---- Ours (issue #10; docs/firmware.md "Crowds, resting and repair") */
 
+/* Resting and trail repair are off by default (docs/firmware.md); these
+ * tests switch them on at the values tried there. */
+static int setup_on(void **state)
+{
+	(void)state;
+	rig_init(&r);
+	r.fw.params.rest_s = 30.0f;
+	r.fw.params.trail_repair_s = 120.0f;
+	r.fw.params.keep_goal = 1;
+	return 0;
+}
+
+/* Off by default: the controller as before issue #10. */
+static void new_behaviours_are_off_by_default(void **state)
+{
+	(void)state;
+	assert_true(r.fw.params.rest_s == 0.0f);
+	assert_true(r.fw.params.trail_repair_s == 0.0f);
+	assert_int_equal(r.fw.params.keep_goal, 0);
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.15f, 0.128f, 0.45f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, -0.15f, 0.128f, 0.45f);
+	rig_step(&r, 0.05);
+	stays(OBP_APPROACH_OBJECT);
+}
+
 /* The object 0.75 m off: more than rest_near_frac (0.5) of the view,
  * less than reached (0.8). */
 static void see_object_near(void)
@@ -492,16 +519,18 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(move_around_loses_object, setup),
 		cmocka_unit_test_setup(search_ignores_goal, setup),
-		cmocka_unit_test_setup(approach_to_a_crowded_side_rests, setup),
-		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup),
-		cmocka_unit_test_setup(pushing_a_robot_rests, setup),
-		cmocka_unit_test_setup(rest_ends_in_search, setup),
+		cmocka_unit_test_setup(new_behaviours_are_off_by_default, setup),
+		cmocka_unit_test_setup(approach_to_a_crowded_side_rests, setup_on),
+		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup_on),
+		cmocka_unit_test_setup(pushing_a_robot_rests, setup_on),
+		cmocka_unit_test_setup(rest_ends_in_search, setup_on),
 		cmocka_unit_test_setup(
-			check_with_no_goal_for_long_loses_the_trail, setup),
-		cmocka_unit_test_setup(goal_seen_keeps_the_trail, setup),
+			check_with_no_goal_for_long_loses_the_trail, setup_on),
+		cmocka_unit_test_setup(goal_seen_keeps_the_trail, setup_on),
 		cmocka_unit_test_setup(circling_sees_goal_go_behind_the_object,
-				       setup),
-		cmocka_unit_test_setup(circling_keeps_circling_otherwise, setup),
+				       setup_on),
+		cmocka_unit_test_setup(circling_keeps_circling_otherwise,
+				       setup_on),
 		/* Last: it reads what the tests above covered. */
 		cmocka_unit_test(every_transition_is_tested),
 	};
