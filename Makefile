@@ -12,11 +12,12 @@ all: sil
 
 help:
 	@echo "make deps          install the Debian packages the build needs (apt-get)"
-	@echo "make sil           build the simulator, leave ./sil_run here"
+	@echo "make sil           build the simulator, leave ./sil_run, ./sil_campaign and ./sil_mapgen here"
 	@echo "make test          build and run every test (host, sanitizers, robot under QEMU)"
 	@echo "make korebot       cross-build the robot binary khepera_fw into $(BUILD_ARM)/"
 	@echo "make test-korebot  cross-build the robot-side tests and run them under qemu-arm"
 	@echo "make bench         print the simulator's real-time factor and per-robot cost"
+	@echo "                   (BASELINE=other/sil_bench: beside it; BENCH_ARGS=...)"
 	@echo "make clean         remove the build folders"
 
 deps:
@@ -28,7 +29,9 @@ build: deps
 
 sil: build
 	@if [ -x $(BUILD)/sil/run/sil_run ]; then ln -sf $(BUILD)/sil/run/sil_run sil_run; \
-	 echo "./sil_run is ready"; else echo "sil_run is not built yet"; fi
+	 ln -sf tools/campaign/sil_campaign sil_campaign; \
+	 echo "./sil_run and ./sil_campaign are ready"; else echo "sil_run is not built yet"; fi
+	@ln -sf tools/mapgen/sil_mapgen sil_mapgen && echo "./sil_mapgen is ready"
 
 test-host: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -59,9 +62,15 @@ test: test-host test-asan
 	   $(MAKE) --no-print-directory test-korebot; \
 	 else echo "make test: no ARM cross compiler or QEMU: robot tests skipped"; fi
 
+# make bench BASELINE=path/to/another/sil_bench BENCH_ARGS="--threads 2":
+# the baseline runs first with the same arguments, then ours beside it.
 bench: build
-	@if [ -x $(BUILD)/sil/run/sil_bench ]; then $(BUILD)/sil/run/sil_bench; \
-	 else echo "sil_bench is not built yet"; fi
+	@if [ ! -x $(BUILD)/sil/run/sil_bench ]; then echo "sil_bench is not built yet"; \
+	 elif [ -n "$(BASELINE)" ]; then \
+	   echo "baseline: $(BASELINE) $(BENCH_ARGS)"; \
+	   $(BASELINE) $(BENCH_ARGS) > $(BUILD)/bench-baseline.txt && \
+	   $(BUILD)/sil/run/sil_bench $(BENCH_ARGS) --baseline $(BUILD)/bench-baseline.txt; \
+	 else $(BUILD)/sil/run/sil_bench $(BENCH_ARGS); fi
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM) sil_run
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM) sil_run sil_campaign sil_mapgen

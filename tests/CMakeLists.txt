@@ -43,13 +43,43 @@ add_subdirectory(hal)
 add_subdirectory(firmware)
 
 if(KHEPERA_PLATFORM STREQUAL "sil")
-  foreach(part scenario world camera bus report run)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sil/${part}/CMakeLists.txt)
-      add_subdirectory(sil/${part})
-    endif()
+  # Every C file follows .clang-format (clang-format 14, make deps installs it).
+  find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+  add_test(NAME c_files_follow_clang_format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+  set_tests_properties(c_files_follow_clang_format PROPERTIES LABELS no-sanitize)
+  # cppcheck over firmware/, hal/ and sil/: warnings, portability and
+  # performance; a finding fails the test (suppress inline, saying why).
+  find_program(CPPCHECK cppcheck REQUIRED)
+  add_test(NAME cppcheck_is_clean
+           COMMAND ${CPPCHECK} --quiet --error-exitcode=1 --inline-suppr
+                   --enable=warning,portability,performance
+                   -I ${PROJECT_SOURCE_DIR}/firmware/interface
+                   -I ${PROJECT_SOURCE_DIR}/hal -I ${PROJECT_SOURCE_DIR}/sil
+                   ${PROJECT_SOURCE_DIR}/firmware ${PROJECT_SOURCE_DIR}/hal
+                   ${PROJECT_SOURCE_DIR}/sil)
+  set_tests_properties(cppcheck_is_clean PROPERTIES LABELS no-sanitize)
+  # No if(EXISTS): a renamed folder must fail the build, not drop its tests.
+  foreach(part scenario world camera bus report run replay)
+    add_subdirectory(sil/${part})
   endforeach()
+  # sil_campaign (Python, Debian's /usr/bin/python3): its unit tests with
+  # a fake sil_run and the built one, and a real private Slurm cluster.
+  set(campaign_dir ${PROJECT_SOURCE_DIR}/tools/campaign)
+  add_test(NAME sil_campaign_unit
+           COMMAND /usr/bin/python3 -m unittest discover -s ${campaign_dir}/tests
+                   -t ${campaign_dir})
+  set_tests_properties(sil_campaign_unit PROPERTIES LABELS no-sanitize TIMEOUT 600
+                       ENVIRONMENT "SIL_RUN=$<TARGET_FILE:sil_run>;MPLBACKEND=Agg")
+  add_test(NAME sil_campaign_slurm
+           COMMAND sh ${campaign_dir}/tests/slurm_cluster_test.sh
+                   ${campaign_dir}/sil_campaign $<TARGET_FILE:sil_run>
+                   ${PROJECT_SOURCE_DIR}/scenarios/exp1.yaml)
+  set_tests_properties(sil_campaign_slurm PROPERTIES LABELS no-sanitize TIMEOUT 900
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  add_subdirectory(tools/mapgen)
 elseif(KHEPERA_PLATFORM STREQUAL "korebot")
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/korebot/CMakeLists.txt)
-    add_subdirectory(korebot)
-  endif()
+  add_subdirectory(korebot)
 endif()

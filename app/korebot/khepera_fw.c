@@ -111,7 +111,8 @@ static int probe(hal_t *hal)
 	printf("encoders: left %ld right %ld\n", (long)left, (long)right);
 	if (camera_first_frame(hal, &frame) == HAL_OK) {
 		printf("camera: %u px, blobs red %u blue %u green %u orange "
-		       "%u\n", (unsigned)frame.width_px,
+		       "%u\n",
+		       (unsigned)frame.width_px,
 		       (unsigned)frame.blob_count[HAL_COLOUR_RED],
 		       (unsigned)frame.blob_count[HAL_COLOUR_BLUE],
 		       (unsigned)frame.blob_count[HAL_COLOUR_GREEN],
@@ -138,8 +139,8 @@ static int run_step(void *ctx)
 
 	state = fw_state_name(&r->fw);
 	if (!r->quiet && state && state != r->last_state) {
-		fprintf(stderr, "khepera_fw: %.3f s %s\n",
-			hal_time_s(r->hal), state);
+		fprintf(stderr, "khepera_fw: %.3f s %s\n", hal_time_s(r->hal),
+			state);
 		r->last_state = state;
 	}
 	return rc;
@@ -216,7 +217,8 @@ int main(int argc, char **argv)
 	end = kb_loop_run(run.hal, &loop, &ops, &stop_requested);
 
 	korebot_hal_get_stats(run.hal, &stats);
-	fprintf(stderr, "khepera_fw: %s after %lu steps (%lu sensor faults, "
+	fprintf(stderr,
+		"khepera_fw: %s after %lu steps (%lu sensor faults, "
 		"%lu I/O errors, %lu stale reads); motors stopped\n",
 		kb_loop_end_name(end), (unsigned long)run.fw.steps,
 		(unsigned long)run.fw.sensor_faults,

@@ -30,6 +30,8 @@ struct khepera_fw_options khepera_fw_options_default(void)
 
 void khepera_fw_usage(FILE *f, const char *prog)
 {
+	/* The help text is laid out as it prints: */
+	/* clang-format off */
 	fprintf(f,
 "usage: %s [options]\n"
 "Run the Guide-Based OBP firmware on this Khepera III (KoreBot II).\n"
@@ -57,6 +59,7 @@ void khepera_fw_usage(FILE *f, const char *prog)
 "\n"
 "SIGINT or SIGTERM stops both motors and ends the program (exit 0); a\n"
 "fatal HAL error stops them too and exits 1.\n", prog, HAL_TICK_DEFAULT_S);
+	/* clang-format on */
 }
 
 static int parse_ulong(const char *s, unsigned long max, unsigned long *out)

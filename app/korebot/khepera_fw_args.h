@@ -13,22 +13,22 @@
 #include "korebot_hal.h"
 
 struct khepera_fw_options {
-	const char *i2c;                /* I2C bus device */
-	int camera_on;                  /* 0: --no-camera */
+	const char *i2c; /* I2C bus device */
+	int camera_on;   /* 0: --no-camera */
 	struct kb_v4l2_config camera;
-	struct korebot_hal_config hal;  /* tick, sonar mask, speed, shell */
+	struct korebot_hal_config hal; /* tick, sonar mask, speed, shell */
 	uint32_t seed;
-	int seed_given;                 /* 0: the caller picks a seed */
-	uint32_t max_faults;            /* faulty steps in a row that end it */
-	uint64_t max_steps;             /* 0: run until a signal */
+	int seed_given;      /* 0: the caller picks a seed */
+	uint32_t max_faults; /* faulty steps in a row that end it */
+	uint64_t max_steps;  /* 0: run until a signal */
 	int probe;
 	int quiet;
 };
 
 enum khepera_fw_args_result {
-	KHEPERA_FW_ARGS_RUN = 0,   /* *o holds a full set of options */
-	KHEPERA_FW_ARGS_HELP = 1,  /* --help or -h: print the usage, exit 0 */
-	KHEPERA_FW_ARGS_BAD = -1   /* err says what is wrong */
+	KHEPERA_FW_ARGS_RUN = 0,  /* *o holds a full set of options */
+	KHEPERA_FW_ARGS_HELP = 1, /* --help or -h: print the usage, exit 0 */
+	KHEPERA_FW_ARGS_BAD = -1  /* err says what is wrong */
 };
 
 /* The defaults every option has before the command line is read. */

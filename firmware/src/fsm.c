@@ -32,8 +32,8 @@ int fsm_dispatch(const struct fsm_table *table, struct fsm_record *rec,
 	return FSM_NO_TRANSITION;
 }
 
-void fsm_step(const struct fsm_table *table, struct fsm_record *rec,
-	      void *ctx, const struct fsm_io *io)
+void fsm_step(const struct fsm_table *table, struct fsm_record *rec, void *ctx,
+	      const struct fsm_io *io)
 {
 	const struct fsm_state *s;
 	uint8_t event = FSM_NO_EVENT;

@@ -21,7 +21,9 @@ static const char *const mode_event_names[] = {
 	[MODE_EV_TRAIL_LOST] = "trail-lost",
 };
 
-/* docs/firmware.md, "Top level (thesis Fig. 3.2)": one line per row. */
+/* docs/firmware.md, "Top level (thesis Fig. 3.2)": one row a line, as
+ * there (and as mutate.py reads them). */
+/* clang-format off */
 static const struct fsm_transition mode_transitions[] = {
 	{ MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_BOTH, MODE_PUSH },
 	{ MODE_CHECK_HOME_OBJECT, MODE_EV_SAW_OBJECT_ONLY, MODE_PUSH },
@@ -31,6 +33,7 @@ static const struct fsm_transition mode_transitions[] = {
 	{ MODE_PUSH, MODE_EV_SEARCH_GAVE_UP, MODE_GUIDE },
 	{ MODE_PUSH, MODE_EV_TRAIL_LOST, MODE_GUIDE },
 };
+/* clang-format on */
 
 FSM_STATIC_CHECK(mode_states_named,
 		 FSM_COUNT_OF(mode_states) == MODE_STATE_COUNT);
@@ -40,8 +43,6 @@ FSM_STATIC_CHECK(mode_transitions_counted,
 		 FSM_COUNT_OF(mode_transitions) == MODE_TRANSITION_COUNT);
 
 const struct fsm_table mode_table = {
-	"mode",
-	mode_transitions, MODE_TRANSITION_COUNT,
-	mode_states, MODE_STATE_COUNT,
-	mode_event_names, MODE_EVENT_COUNT,
+	"mode",           mode_transitions, MODE_TRANSITION_COUNT, mode_states,
+	MODE_STATE_COUNT, mode_event_names, MODE_EVENT_COUNT,
 };

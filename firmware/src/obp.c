@@ -34,7 +34,9 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_GOAL_HIDDEN] = "goal-hidden",
 };
 
-/* docs/firmware.md, "Push Mode": one line per row there. */
+/* docs/firmware.md, "Push Mode": one row a line, as
+ * there (and as mutate.py reads them). */
+/* clang-format off */
 static const struct fsm_transition obp_transitions[] = {
 	{ OBP_SEARCH_OBJECT, OBP_EV_OBJECT_SEEN, OBP_APPROACH_OBJECT },
 	{ OBP_APPROACH_OBJECT, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT },
@@ -54,6 +56,7 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST },
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT },
 };
+/* clang-format on */
 
 /* Time since the object was last in view is over the limit. */
 static int object_lost(const struct obp_ctx *ctx, const struct fsm_io *io)
@@ -67,8 +70,7 @@ static double in_state(const struct obp_ctx *ctx, const struct fsm_io *io)
 }
 
 /* Turn toward where the object was last seen. */
-static void look_for_object(const struct obp_ctx *ctx,
-			    const struct fsm_io *io)
+static void look_for_object(const struct obp_ctx *ctx, const struct fsm_io *io)
 {
 	motion_turn(ctx->object_bearing >= 0.0f ? 1 : -1, io->p->turn_pwm,
 		    io->cmd);
@@ -106,8 +108,7 @@ static int resting_on(const struct fw_params *p)
 
 /* Close to the object with robots already in front of it on this side:
  * one more would only crowd them (the thesis's resting algorithm). */
-static int crowded_approach(const struct fw_params *p,
-			    const struct percept *pc)
+static int crowded_approach(const struct fw_params *p, const struct percept *pc)
 {
 	return resting_on(p) && pc->object.visible &&
 	       pc->object.width_frac >= p->rest_near_frac &&
@@ -124,8 +125,9 @@ static uint8_t approach_event(const void *c, const struct fsm_io *io)
 		return OBP_EV_OBJECT_REACHED;
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
-	return in_state(ctx, io) > io->p->approach_timeout_s ? OBP_EV_TIMEOUT :
-							       FSM_NO_EVENT;
+	return in_state(ctx, io) > io->p->approach_timeout_s ?
+		       OBP_EV_TIMEOUT :
+		       FSM_NO_EVENT;
 }
 
 /* Full speed while the object is small, down to a third up close. */
@@ -266,7 +268,8 @@ static void move_around_act(void *c, const struct fsm_io *io)
 	}
 	motion_steer(p, pc,
 		     pc->object.bearing_rad -
-			     (float)ctx->circle_dir * p->move_around_bearing_rad,
+			     (float)ctx->circle_dir *
+				     p->move_around_bearing_rad,
 		     p->cruise_pwm, 1, io->cmd);
 }
 
@@ -278,8 +281,7 @@ static void rest_entry(void *c, const struct fsm_io *io)
 	const struct fw_params *p = io->p;
 	double now_s = io->pc->now_s;
 
-	ctx->state_limit_s = fw_rng_range(io->rng, p->rest_s,
-					  2.0f * p->rest_s);
+	ctx->state_limit_s = fw_rng_range(io->rng, p->rest_s, 2.0f * p->rest_s);
 	motion_walk_reset(&ctx->walk, io->rng, p, now_s);
 	/* After backing off, a half turn puts the object behind. */
 	ctx->walk.turn_dir = fw_rng_sign(io->rng);
@@ -361,10 +363,8 @@ FSM_STATIC_CHECK(obp_transitions_counted,
 		 FSM_COUNT_OF(obp_transitions) == OBP_TRANSITION_COUNT);
 
 const struct fsm_table obp_table = {
-	"obp",
-	obp_transitions, OBP_TRANSITION_COUNT,
-	obp_states, OBP_STATE_COUNT,
-	obp_event_names, OBP_EVENT_COUNT,
+	"obp",           obp_transitions, OBP_TRANSITION_COUNT, obp_states,
+	OBP_STATE_COUNT, obp_event_names, OBP_EVENT_COUNT,
 };
 
 /* The goal in view right beside (or over) the object's span. */
@@ -387,8 +387,9 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	/* Drawn only when on: switched off, the random numbers (and so
 	 * every run) are those of the controller without it. */
 	ctx->repair_after_s = p->trail_repair_s > 0.0f ?
-		fw_rng_range(rng, p->trail_repair_s, 2.0f * p->trail_repair_s) :
-		0.0;
+				      fw_rng_range(rng, p->trail_repair_s,
+						   2.0f * p->trail_repair_s) :
+				      0.0;
 	ctx->object_bearing = 0.0f;
 	ctx->circle_dir = 1;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);

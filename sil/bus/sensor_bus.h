@@ -30,11 +30,26 @@ struct sim_actuators {
 struct sensor_sample {
 	uint16_t ir[HAL_IR_COUNT];
 	int16_t sonar_cm[HAL_SONAR_COUNT];
-	int has_image;        /* a new camera image comes with this frame */
+	int has_image; /* a new camera image comes with this frame */
 	uint32_t image_sequence;
 	uint16_t width_px;
 	float fov_rad;
-	const uint8_t *rgb;   /* width_px * 3 bytes; borrowed for the call */
+	const uint8_t *rgb; /* width_px * 3 bytes; borrowed for the call */
+};
+
+/* A sensor fault one robot's HAL applies to what it receives, while
+ * from_s <= hal_time_s() < until_s (docs/scenarios.md, faults). */
+enum sim_sensor_fault_kind {
+	SIM_FAULT_IR_STUCK = 0, /* IR channel reads ir_value */
+	SIM_FAULT_SONAR_SILENT, /* sonar channel (-1: all) reads no echo */
+	SIM_FAULT_CAMERA_DARK   /* new images hold no blobs */
+};
+
+struct sim_sensor_fault {
+	enum sim_sensor_fault_kind kind;
+	int channel;       /* enum hal_ir_index / hal_sonar_index, or -1 */
+	uint16_t ir_value; /* 0..HAL_IR_MAX */
+	double from_s, until_s;
 };
 
 struct sensor_bus;
@@ -50,13 +65,14 @@ struct sensor_bus;
  * NULL, which makes that command a no-op. robot_count >= 1 and tick_s > 0.
  * The lockstep guarantee (deliver hands over everything published) holds
  * for memq:// only. Set-up costs 0.2-0.3 s at 1024 robots (LCM resolves
- * every channel against every subscription once, here). A bus and its HALs
- * are used by one thread at a time.
+ * every channel against every subscription once, here). The bus is used by
+ * one thread at a time; between deliveries, different robots' HALs may be
+ * used on different threads at once (each HAL by one thread), provided the
+ * actuator callbacks allow it.
  */
-struct sensor_bus *sensor_bus_create(const char *url, size_t robot_count,
-				     const char *log_path,
-				     const struct sim_actuators *act,
-				     double tick_s, char *err, size_t len);
+struct sensor_bus *sensor_bus_create(
+	const char *url, size_t robot_count, const char *log_path,
+	const struct sim_actuators *act, double tick_s, char *err, size_t len);
 void sensor_bus_destroy(struct sensor_bus *bus);
 
 /* The simulated time every HAL reports from now on. */
@@ -78,6 +94,16 @@ int sensor_bus_deliver(struct sensor_bus *bus);
 
 /* Robot i's HAL, owned by the bus, for fw_init()/fw_step(). */
 hal_t *sensor_bus_hal(struct sensor_bus *bus, size_t robot);
+
+/*
+ * Give robot's HAL the sensor faults it applies from its next delivery on
+ * (replacing any given before). faults (count entries) is borrowed and
+ * must outlive the bus; count 0 clears. The faults act after the bus: the
+ * LCM message (and log) holds what the sensors measured, the firmware
+ * reads it corrupted. Returns 0, or -1 for a bad robot or argument.
+ */
+int sensor_bus_set_faults(struct sensor_bus *bus, size_t robot,
+			  const struct sim_sensor_fault *faults, size_t count);
 
 /* ---- Additions (docs/lcm.md) ------------------------------------------- */
 

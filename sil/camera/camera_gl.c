@@ -17,7 +17,7 @@
 
 struct camera_gl {
 	OSMesaContext ctx;
-	void *colour;       /* OSMesa's colour buffer, ours to own */
+	void *colour; /* OSMesa's colour buffer, ours to own */
 	uint32_t width, height;
 };
 
@@ -27,11 +27,11 @@ static int make_current(struct camera_gl *gl)
 		return 0;
 	return OSMesaMakeCurrent(gl->ctx, gl->colour, GL_UNSIGNED_BYTE,
 				 (GLsizei)gl->width, (GLsizei)gl->height) ?
-	       0 : -1;
+		       0 :
+		       -1;
 }
 
-static void set_state(const struct camera_gl *gl,
-		      const uint8_t background[3])
+static void set_state(const struct camera_gl *gl, const uint8_t background[3])
 {
 	glViewport(0, 0, (GLsizei)gl->width, (GLsizei)gl->height);
 	glDisable(GL_DITHER);
@@ -53,6 +53,14 @@ static void set_state(const struct camera_gl *gl,
 	glEnableClientState(GL_COLOR_ARRAY);
 }
 
+void camera_set_raster_threads(unsigned n)
+{
+	char count[16];
+
+	snprintf(count, sizeof(count), "%u", n > 1 ? n : 0);
+	setenv("LP_NUM_THREADS", count, 0);
+}
+
 struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 				   const uint8_t background[3], char *err,
 				   size_t len)
@@ -65,8 +73,9 @@ struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 			 (unsigned)width, (unsigned)height);
 		return NULL;
 	}
-	/* One thread: llvmpipe's workers cost more than these tiny frames
-	 * take, and the simulator runs on one core. */
+	/* One thread unless camera_set_raster_threads() said otherwise:
+	 * llvmpipe's workers cost more than these tiny frames take when the
+	 * simulator runs on one core. */
 	setenv("LP_NUM_THREADS", "0", 0);
 	/*
 	 * llvmpipe mallocs and frees its binning memory every frame (about

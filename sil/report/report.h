@@ -28,6 +28,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "scene.h"
 
@@ -49,10 +50,20 @@ int report_make_dir(const char *path, char *err, size_t len);
 
 /* One robot as it ended the run. */
 struct report_robot_final {
-	unsigned id;         /* the robot's index in the scenario */
-	const char *state;   /* firmware state name; NULL is written as null */
+	unsigned id;       /* the robot's index in the scenario */
+	const char *state; /* firmware state name; NULL is written as null */
 	double x, y, yaw;
-	bool guide;          /* its shell shows the guide colour */
+	bool guide; /* its shell shows the guide colour */
+};
+
+/* One firmware parameter as the run used it: a number (rows = cols = 1)
+ * or a table of rows lists of cols numbers (values row-major). Floats are
+ * written with the fewest digits that read back as the same float. */
+struct report_param {
+	const char *name;
+	size_t rows, cols;
+	const double *values;
+	bool single; /* the field is a float (else a whole number) */
 };
 
 /*
@@ -60,33 +71,59 @@ struct report_robot_final {
  * borrowed. A number that is not finite is written as null (JSON has no
  * NaN or infinity).
  */
+/* One fault of the run's schedule (docs/scenarios.md, faults). */
+struct report_fault {
+	const char *kind; /* "death", "ir_stuck", ... */
+	size_t robot;
+	double from_s, until_s; /* until_s infinite: to the end (null) */
+};
+
 struct report_result {
-	const char *scenario;     /* the scenario file's path */
+	const char *scenario; /* the scenario file's path */
 	uint32_t seed;
-	size_t robots;            /* entries in robots_final */
-	bool success;             /* the object touched Home */
-	bool interrupted;         /* the run was cut short (Ctrl-C) */
-	double sim_time_s;        /* simulated time when the run stopped */
-	double time_to_home_s;    /* written as null unless success */
-	double guide_phase_s;     /* sim time the last guide took its place;
+	size_t robots;         /* entries in robots_final */
+	bool success;          /* the object touched Home */
+	bool interrupted;      /* the run was cut short (Ctrl-C) */
+	double sim_time_s;     /* simulated time when the run stopped */
+	double time_to_home_s; /* written as null unless success */
+	double guide_phase_s;  /* sim time the last guide took its place;
 				     written as null when guide_count is 0 */
 	size_t guide_count;
 	const struct report_point *guide_positions; /* guide_count entries */
-	double wall_time_s;       /* the only two fields that may differ */
-	double real_time_factor;  /* between runs with the same seed */
+	double wall_time_s;      /* the only two fields that may differ */
+	double real_time_factor; /* between runs with the same seed */
 	const struct report_robot_final *robots_final; /* robots entries */
+	double time_limit_s;         /* the run's limit (scenario or --until) */
+	const char *firmware_preset; /* the preset the parameters start from */
+	size_t param_count;          /* every firmware parameter, in order */
+	const struct report_param *params;
+	size_t fault_count;                /* 0: no "faults" key at all */
+	const struct report_fault *faults; /* fault_count entries */
 };
 
 /*
  * Write dir/result.json from *r, with the fields in this order: scenario,
  * seed, robots, success, interrupted, sim_time_s, time_to_home_s,
  * guide_phase_s, guides {count, positions [[x, y], ...]}, wall_time_s,
- * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...].
+ * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...],
+ * time_limit_s, firmware_preset, firmware {NAME: value, ...} (the whole
+ * parameter set, so that the file alone reproduces the run),
+ * and only when fault_count > 0: faults [{kind, robot, from_s, until_s},
+ * ...] (until_s null for "to the end").
  * Numbers carry the fewest digits that read back as the same double.
  * Strings are escaped, and bytes that are not valid UTF-8 become U+FFFD.
  * Fails on a NULL argument, out of memory or any file error.
  */
 int report_write_result(const char *dir, const struct report_result *r,
+			char *err, size_t len);
+
+/*
+ * Print {"firmware_preset": ..., "firmware": {...}} to to, exactly as
+ * result.json holds them (sil_run --print-params). Fails on a NULL
+ * argument, out of memory or a write error.
+ */
+int report_print_params(FILE *to, const char *preset,
+			const struct report_param *params, size_t count,
 			char *err, size_t len);
 
 /* ---- Trajectories ------------------------------------------------------ */
@@ -133,17 +170,23 @@ int report_traj_write(const struct report_traj *traj, const char *dir,
 /* ---- PNG snapshots ----------------------------------------------------- */
 
 /*
- * Snapshots are drawn top-down, y up, at 50 pixels per metre, less when the
- * arena plus a 0.1 m margin on each side would be wider or taller than
- * 1200 pixels, which is then the longer side. 8-bit RGB, no anti-aliasing,
- * no time chunk: the same scene always gives the same bytes. Colours:
+ * Snapshots are drawn top-down, y up, with cairo (anti-aliased), in the
+ * style of the thesis's figures 5.3-5.6: at 100 pixels per metre, more when
+ * the arena plus a 0.1 m margin on each side would be narrower than 800
+ * pixels (then exactly 800 wide), less when it would be wider or taller
+ * than 1600 pixels (then that is the longer side). Below the floor a strip
+ * shows the simulated time ("t = 754.5 s  (0:12:35)"), a scale bar (1, 2 or
+ * 5 x 10^k m) and a legend of the colours. Text is DejaVu Sans through
+ * fontconfig. 8-bit RGB, no time chunk: the same scene on the same machine
+ * always gives the same bytes. Colours (exact inside shapes):
  *   floor       (220, 220, 220)   walls and blocks  ( 80,  80,  80)
  *   Home        (220,  30,  30)   the object        ( 30,  80, 220)
  *   robot       ( 40, 170,  60)   guide             (255, 150,  20)
- *   guide ring  (170,  90,   0)   heading tick      ( 20,  20,  20)
- *   object path (  0,   0, 120)   outside the arena (255, 255, 255)
- * A robot is a disc (at least 3 px in radius) with a tick from its centre
- * along its heading; a guide (SCENE_ORANGE) is an orange disc inside a ring.
+ *   guide ring  (170,  90,   0)   heading tick, rim ( 20,  20,  20)
+ *   object path (  0,   0, 120)   outside, strip    (255, 255, 255)
+ * A robot is a disc in its shell colour (at least 4 px in radius) with a
+ * thin dark rim and a tick from its centre along its heading, beyond the
+ * rim; a guide (SCENE_ORANGE) is an orange disc inside a ring.
  */
 
 /* Longest name report_snapshot_name() can produce, with the NUL. */
@@ -164,8 +207,8 @@ const char *report_snapshot_name(double time_s,
  * Fails on an arena that is not positive and finite, out of memory, a
  * libpng error or a file error.
  */
-int report_snapshot_write(const char *dir, const struct scene *scene,
-			  char *err, size_t len);
+int report_snapshot_write(const char *dir, const struct scene *scene, char *err,
+			  size_t len);
 
 /*
  * Write dir/overview.png: *scene (normally the final one), the object's
@@ -175,7 +218,7 @@ int report_snapshot_write(const char *dir, const struct scene *scene,
  */
 int report_overview_write(const char *dir, const struct scene *scene,
 			  const struct report_traj *traj,
-			  const struct report_point *guides,
-			  size_t guide_count, char *err, size_t len);
+			  const struct report_point *guides, size_t guide_count,
+			  char *err, size_t len);
 
 #endif /* SIL_REPORT_H */

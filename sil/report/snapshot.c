@@ -41,16 +41,27 @@ static int begin(struct raster *r, const char *dir, const struct scene *scene,
 	}
 	if (render_begin(r, scene) != 0) {
 		report_errf(err, len, "%s: %s", name,
-			    errno == EINVAL ? "arena size not positive"
-					    : strerror(errno));
+			    errno == EINVAL ? "arena size not positive" :
+					      strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
+/* Time, scale bar and legend, and the pixels out of cairo. */
+static int finish(struct raster *r, const struct scene *scene, bool overview,
+		  const char *name, char *err, size_t len)
+{
+	if (render_end(r, scene, overview) != 0) {
+		report_errf(err, len, "%s: %s", name, strerror(errno));
 		return -1;
 	}
 	return 0;
 }
 
 /* Encode r into dir/name, whole. */
-static int write_png(const char *dir, const char *name,
-		     const struct raster *r, char *err, size_t len)
+static int write_png(const char *dir, const char *name, const struct raster *r,
+		     char *err, size_t len)
 {
 	struct report_file f;
 	char why[200];
@@ -65,8 +76,8 @@ static int write_png(const char *dir, const char *name,
 	return report_file_commit(&f, err, len);
 }
 
-int report_snapshot_write(const char *dir, const struct scene *scene,
-			  char *err, size_t len)
+int report_snapshot_write(const char *dir, const struct scene *scene, char *err,
+			  size_t len)
 {
 	char name[REPORT_SNAPSHOT_NAME_MAX];
 	struct raster r;
@@ -76,15 +87,17 @@ int report_snapshot_write(const char *dir, const struct scene *scene,
 	if (begin(&r, dir, scene, name, err, len) != 0)
 		return -1;
 	render_bodies(&r, scene);
-	ret = write_png(dir, name, &r, err, len);
+	ret = finish(&r, scene, false, name, err, len);
+	if (ret == 0)
+		ret = write_png(dir, name, &r, err, len);
 	raster_free(&r);
 	return ret;
 }
 
 int report_overview_write(const char *dir, const struct scene *scene,
 			  const struct report_traj *traj,
-			  const struct report_point *guides,
-			  size_t guide_count, char *err, size_t len)
+			  const struct report_point *guides, size_t guide_count,
+			  char *err, size_t len)
 {
 	static const char name[] = "overview.png";
 	struct raster r;
@@ -100,7 +113,9 @@ int report_overview_write(const char *dir, const struct scene *scene,
 		render_path(&r, traj->object, traj->object_count);
 	render_bodies(&r, scene);
 	render_guide_marks(&r, guides, guide_count);
-	ret = write_png(dir, name, &r, err, len);
+	ret = finish(&r, scene, true, name, err, len);
+	if (ret == 0)
+		ret = write_png(dir, name, &r, err, len);
 	raster_free(&r);
 	return ret;
 }

@@ -23,12 +23,28 @@ void cli_usage(FILE *to)
 	      "  --until SIM_SECONDS  stop at this simulated time (default: the\n"
 	      "                       scenario's time limit)\n"
 	      "  --out DIR            write DIR/result.json, per-robot CSV\n"
-	      "                       trajectories and object.csv\n"
+	      "                       trajectories, object.csv and replay.html\n"
+	      "                       (open it in a browser to watch the run)\n"
 	      "  --snapshot-every S   with --out: a top-down PNG every S simulated\n"
-	      "                       seconds, and DIR/overview.png at the end\n"
+	      "                       seconds, DIR/run.gif of them all, and\n"
+	      "                       DIR/overview.png at the end\n"
 	      "  --lcm-log FILE       also write every sensor message to an LCM\n"
 	      "                       event log (lcm-logplayer, lcm-spy)\n"
 	      "  --lcm-url URL        LCM provider (default memq://, in-process)\n"
+	      "  --preset NAME        firmware parameters start from preset NAME\n"
+	      "                       (default, thesis; see docs/firmware.md)\n"
+	      "                       instead of the scenario's; fields the\n"
+	      "                       scenario sets are kept\n"
+	      "  --set NAME=VALUE     set one firmware parameter (a field of\n"
+	      "                       struct fw_params), after the scenario's\n"
+	      "                       firmware section; repeatable. The weights:\n"
+	      "                       braitenberg_weights=[[m1,m2],...] (9 rows)\n"
+	      "  --print-params       print the firmware parameters the run would\n"
+	      "                       use, as result.json records them (JSON),\n"
+	      "                       and exit without running\n"
+	      "  --threads N          sense and run the firmware on N threads\n"
+	      "                       (default 1); the result is the same for\n"
+	      "                       every N\n"
 	      "  --quiet              no progress line\n"
 	      "  --help               this text\n"
 	      "\n"
@@ -47,16 +63,17 @@ static int parse_count(const char *opt, const char *s, unsigned long max,
 	errno = 0;
 	v = strtoul(s, &end, 10);
 	if (*s == '\0' || *s == '-' || *end != '\0' || errno != 0 || v > max) {
-		snprintf(err, len, "%s: '%s' is not a whole number from 0 to %lu",
-			 opt, s, max);
+		snprintf(err, len,
+			 "%s: '%s' is not a whole number from 0 to %lu", opt, s,
+			 max);
 		return -1;
 	}
 	*out = v;
 	return 0;
 }
 
-static int parse_seconds(const char *opt, const char *s, double *out,
-			 char *err, size_t len)
+static int parse_seconds(const char *opt, const char *s, double *out, char *err,
+			 size_t len)
 {
 	char *end;
 	double v;
@@ -65,8 +82,9 @@ static int parse_seconds(const char *opt, const char *s, double *out,
 	v = strtod(s, &end);
 	if (*s == '\0' || *end != '\0' || errno != 0 || !isfinite(v) ||
 	    v <= 0.0) {
-		snprintf(err, len, "%s: '%s' is not a positive number of seconds",
-			 opt, s);
+		snprintf(err, len,
+			 "%s: '%s' is not a positive number of seconds", opt,
+			 s);
 		return -1;
 	}
 	*out = v;
@@ -87,14 +105,20 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 			cli->help = 1;
 			return 0;
 		}
+		if (strcmp(a, "--print-params") == 0) {
+			cli->print_params = 1;
+			continue;
+		}
 		if (strcmp(a, "--quiet") == 0) {
 			cli->quiet = 1;
 			continue;
 		}
 		if (strncmp(a, "--", 2) != 0) {
 			if (cli->scenario_path != NULL) {
-				snprintf(err, len, "one scenario only: '%s' and "
-					 "'%s'", cli->scenario_path, a);
+				snprintf(err, len,
+					 "one scenario only: '%s' and "
+					 "'%s'",
+					 cli->scenario_path, a);
 				return -1;
 			}
 			cli->scenario_path = a;
@@ -103,8 +127,10 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		if (strcmp(a, "--seed") && strcmp(a, "--robots") &&
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
-		    strcmp(a, "--lcm-url")) {
-			snprintf(err, len, "unknown option '%s' (see --help)", a);
+		    strcmp(a, "--lcm-url") && strcmp(a, "--set") &&
+		    strcmp(a, "--preset") && strcmp(a, "--threads")) {
+			snprintf(err, len, "unknown option '%s' (see --help)",
+				 a);
 			return -1;
 		}
 		if (v == NULL) {
@@ -121,10 +147,20 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 			if (parse_count(a, v, 100000ul, &n, err, len))
 				return -1;
 			if (n == 0) {
-				snprintf(err, len, "--robots: needs at least 1");
+				snprintf(err, len,
+					 "--robots: needs at least 1");
 				return -1;
 			}
 			cli->robots = n;
+		} else if (strcmp(a, "--threads") == 0) {
+			if (parse_count(a, v, CLI_MAX_THREADS, &n, err, len))
+				return -1;
+			if (n == 0) {
+				snprintf(err, len,
+					 "--threads: needs at least 1");
+				return -1;
+			}
+			cli->threads = (unsigned)n;
 		} else if (strcmp(a, "--until") == 0) {
 			if (parse_seconds(a, v, &cli->until_s, err, len))
 				return -1;
@@ -134,6 +170,22 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 				return -1;
 		} else if (strcmp(a, "--out") == 0) {
 			cli->out_dir = v;
+		} else if (strcmp(a, "--set") == 0) {
+			if (cli->set_count == CLI_MAX_SETS) {
+				snprintf(err, len, "--set: at most %d",
+					 CLI_MAX_SETS);
+				return -1;
+			}
+			if (strchr(v, '=') == NULL || v[0] == '=') {
+				snprintf(err, len,
+					 "--set: expected NAME=VALUE, "
+					 "not '%s'",
+					 v);
+				return -1;
+			}
+			cli->sets[cli->set_count++] = v;
+		} else if (strcmp(a, "--preset") == 0) {
+			cli->preset = v;
 		} else if (strcmp(a, "--lcm-log") == 0) {
 			cli->lcm_log = v;
 		} else {

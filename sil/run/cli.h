@@ -8,19 +8,30 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Most --set options one command line may give. */
+#define CLI_MAX_SETS 128
+
 struct cli {
 	const char *scenario_path;
 	int has_seed;
 	uint32_t seed;
-	size_t robots;          /* 0: the scenario's count */
-	double until_s;         /* 0: the scenario's limit */
+	size_t robots;  /* 0: the scenario's count */
+	double until_s; /* 0: the scenario's limit */
 	const char *out_dir;
 	double snapshot_every_s;
 	const char *lcm_log;
 	const char *lcm_url;
+	unsigned threads; /* 0: one */
 	int quiet;
 	int help;
+	int print_params;   /* --print-params: print them, run nothing */
+	const char *preset; /* --preset NAME, NULL: the scenario's */
+	size_t set_count;   /* --set NAME=VALUE, in order */
+	const char *sets[CLI_MAX_SETS];
 };
+
+/* --threads allows 1..this. */
+#define CLI_MAX_THREADS 256ul
 
 /*
  * Parse argv into *cli (argv's strings are borrowed). Returns 0, or -1 with

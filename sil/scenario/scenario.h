@@ -11,6 +11,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "scenario/fw_param_table.h"
+
 /* Where in the YAML file a value came from, for error messages. 0 = made in
  * code (defaults, --robots). Lines and columns count from 1. */
 struct scenario_src {
@@ -39,33 +41,68 @@ struct scenario_pose {
 };
 
 struct scenario_camera {
-	uint16_t width_px;      /* pixels across the line; default 128 */
-	double fov_rad;         /* horizontal field of view; default 60 deg */
-	double frame_rate_hz;   /* default 10 */
-	double range_m;         /* nothing farther is seen; default 6 */
+	uint16_t width_px;       /* pixels across the line; default 128 */
+	double fov_rad;          /* horizontal field of view; default 60 deg */
+	double frame_rate_hz;    /* default 10 */
+	double range_m;          /* nothing farther is seen; default 6 */
 	struct scenario_src src; /* the sensors.camera section */
 };
 
+/* What a fault does to one robot (docs/scenarios.md, section faults). */
+enum scenario_fault_kind {
+	SCENARIO_FAULT_DEATH = 0,    /* for good from from_s: wheels stop, the
+					firmware stops, the shell keeps its
+					colour, the body stays an obstacle */
+	SCENARIO_FAULT_IR_STUCK,     /* IR channel reads value */
+	SCENARIO_FAULT_SONAR_SILENT, /* sonar channel (or all) reads no echo */
+	SCENARIO_FAULT_CAMERA_DARK,  /* camera images hold no blobs */
+	SCENARIO_FAULT_WHEEL_SLIP,   /* wheel channel's speed times value */
+	SCENARIO_FAULT_KIND_COUNT
+};
+
+/* channel of a sonar fault that silences all five sonars */
+#define SCENARIO_FAULT_ALL_CHANNELS (-1)
+/* the wheels of a slip fault's channel */
+#define SCENARIO_FAULT_WHEEL_LEFT 0
+#define SCENARIO_FAULT_WHEEL_RIGHT 1
+
+/* One fault of one robot, active while from_s <= t < until_s (until_s is
+ * HUGE_VAL for "to the end"; a death never ends). */
+struct scenario_fault {
+	enum scenario_fault_kind kind;
+	size_t robot;            /* 0 = the first robot */
+	double from_s, until_s;  /* simulated seconds */
+	int channel;             /* IR 0..8 (enum hal_ir_index), sonar 0..4
+				   or SCENARIO_FAULT_ALL_CHANNELS, wheel
+				   SCENARIO_FAULT_WHEEL_*; else 0 */
+	double value;            /* IR counts (stuck), slip factor; else 0 */
+	struct scenario_src src; /* the list item */
+};
+
+/* The most faults a file may list. */
+#define SCENARIO_MAX_FAULTS 4096
+
 struct scenario {
-	char path[512];         /* the file it came from ("" if made in code) */
-	char name[64];          /* default: the file's name without .yaml */
+	char path[512]; /* the file it came from ("" if made in code) */
+	char name[64];  /* default: the file's name without .yaml */
 
 	struct {
-		double width, height;   /* boundary walls are made from these */
-		double wall_height;     /* default 0.2 */
-		double wall_thickness;  /* default 0.05 */
+		double width, height;  /* boundary walls are made from these */
+		double wall_height;    /* default 0.2 */
+		double wall_thickness; /* default 0.05 */
 		/* The free floor is [0,width] x [0,height]; the boundary
 		 * walls stand outside it, wall_thickness thick. */
 		struct scenario_src src; /* the arena section */
 	} arena;
 
 	size_t wall_count;
-	struct scenario_wall *walls;   /* interior walls, owned */
+	struct scenario_wall *walls; /* interior walls, owned */
 	size_t block_count;
 	struct scenario_block *blocks; /* owned */
 
 	struct {
-		double x, y, radius, height; /* default radius 0.25, height 0.1 */
+		double x, y, radius,
+			height; /* default radius 0.25, height 0.1 */
 		struct scenario_src src;
 	} home;
 
@@ -93,18 +130,41 @@ struct scenario {
 	} robots;
 
 	struct {
-		double ir_noise;      /* relative s.d. of IR counts, default 0.05 */
-		double sonar_noise_cm;/* s.d. of sonar range, default 1 */
+		double ir_noise; /* relative s.d. of IR counts, default 0.05 */
+		double sonar_noise_cm; /* s.d. of sonar range, default 1 */
 		struct scenario_camera camera;
 		struct scenario_src src; /* the sensors section */
 	} sensors;
 
 	struct {
-		double physics_step_s; /* default 0.01 */
-		double time_limit_s;   /* default 3600 */
-		uint32_t seed;         /* default 1 */
+		double physics_step_s;   /* default 0.01 */
+		double time_limit_s;     /* default 3600 */
+		uint32_t seed;           /* default 1 */
 		struct scenario_src src; /* the sim section */
 	} sim;
+
+	/* What every robot's firmware runs with: the preset (default
+	 * "default"), then the file's firmware section, then --set. */
+	struct {
+		struct fw_params params;
+		char preset[16];
+		/* given[i]: fw_param_table[i] was set by the file or --set
+		 * (kept when another preset is chosen). */
+		unsigned char given[FW_PARAM_MAX];
+		struct scenario_src src; /* the firmware section */
+	} firmware;
+
+	struct {
+		size_t count;                /* explicit faults */
+		struct scenario_fault *list; /* owned, count entries */
+		/* "random_deaths robots die at times uniform in [random_
+		 * from_s, random_until_s]", drawn from the run's seed by
+		 * scenario_fault_schedule(); 0 = none. */
+		size_t random_deaths;
+		double random_from_s, random_until_s;
+		struct scenario_src random_src; /* its list item */
+		struct scenario_src src;        /* the faults key */
+	} faults;
 };
 
 /* Where a loading or validation error was found and what is wrong. */
@@ -118,8 +178,8 @@ struct scenario_error {
  * Print err as "FILE:LINE:COLUMN: message" (or "FILE: message" without a
  * position) into buf. Returns buf.
  */
-const char *scenario_error_format(const struct scenario_error *err,
-				  char *buf, size_t len);
+const char *scenario_error_format(const struct scenario_error *err, char *buf,
+				  size_t len);
 
 /* A scenario with every default filled in, no walls and zero robots;
  * caller frees with scenario_free(). NULL only when out of memory.
@@ -177,6 +237,42 @@ int scenario_set_robot_count(struct scenario *sc, size_t n,
  */
 int scenario_place_robots(struct scenario *sc, uint32_t seed,
 			  struct scenario_error *err);
+
+/*
+ * Make preset name (fw_param_preset_names) the base of sc's firmware
+ * parameters, keeping every field the file or --set gave (the
+ * --preset option). Returns 0, or -1 with *err (no position) for an
+ * unknown name, leaving sc as it was.
+ */
+int scenario_firmware_preset(struct scenario *sc, const char *name,
+			     struct scenario_error *err);
+
+/*
+ * Set one firmware parameter from "NAME=VALUE" (the --set option), VALUE
+ * written as in the firmware section (a number, or the weights as
+ * [[m1, m2], ...] of 9 rows). Returns 0, or -1 with *err (file "--set",
+ * no position) for an unknown name, a wrong type or a value out of range,
+ * leaving sc as it was.
+ */
+int scenario_firmware_set(struct scenario *sc, const char *assignment,
+			  struct scenario_error *err);
+
+/*
+ * Every fault of the run with the given seed (normally sc->sim.seed after
+ * --seed): the explicit ones in file order, then the random deaths, each a
+ * SCENARIO_FAULT_DEATH of a distinct robot (distinct from each other, not
+ * from the explicit faults) at a time uniform in [random_from_s,
+ * random_until_s]. Robots and times come from splitmix64 seeded by the seed
+ * alone: same seed and robot count, same schedule, bit for bit. On success
+ * *out is a malloc()ed array the caller frees (NULL when *count is 0) and
+ * 0 is returned; -1 when out of memory or the scenario asks for more
+ * random deaths than it has robots (then *out is NULL).
+ */
+int scenario_fault_schedule(const struct scenario *sc, uint32_t seed,
+			    struct scenario_fault **out, size_t *count);
+
+/* The name of a fault kind as written in the file ("death", ...). */
+const char *scenario_fault_kind_name(enum scenario_fault_kind kind);
 
 void scenario_free(struct scenario *sc);
 

@@ -19,23 +19,29 @@ struct scenario_range {
 	const char *unit;     /* "" when dimensionless */
 };
 
-extern const struct scenario_range scenario_range_length;     /* (0, 1000] m */
-extern const struct scenario_range scenario_range_thickness;  /* (0, 10] m */
-extern const struct scenario_range scenario_range_height;     /* (0, 10] m */
-extern const struct scenario_range scenario_range_radius;     /* (0, 100] m */
-extern const struct scenario_range scenario_range_mass;       /* (0, 1000] kg */
-extern const struct scenario_range scenario_range_friction;   /* [0, 10] */
-extern const struct scenario_range scenario_range_robots;     /* [1, MAX] */
-extern const struct scenario_range scenario_range_heading;    /* [-360, 360] deg */
-extern const struct scenario_range scenario_range_ir_noise;   /* [0, 1] */
-extern const struct scenario_range scenario_range_sonar_noise;/* [0, 100] cm */
-extern const struct scenario_range scenario_range_width_px;   /* [1, 4096] */
+extern const struct scenario_range scenario_range_length;    /* (0, 1000] m */
+extern const struct scenario_range scenario_range_thickness; /* (0, 10] m */
+extern const struct scenario_range scenario_range_height;    /* (0, 10] m */
+extern const struct scenario_range scenario_range_radius;    /* (0, 100] m */
+extern const struct scenario_range scenario_range_mass;      /* (0, 1000] kg */
+extern const struct scenario_range scenario_range_friction;  /* [0, 10] */
+extern const struct scenario_range scenario_range_robots;    /* [1, MAX] */
+extern const struct scenario_range scenario_range_heading; /* [-360, 360] deg */
+extern const struct scenario_range scenario_range_ir_noise;    /* [0, 1] */
+extern const struct scenario_range scenario_range_sonar_noise; /* [0, 100] cm */
+extern const struct scenario_range scenario_range_width_px;    /* [1, 4096] */
 extern const struct scenario_range scenario_range_fov;        /* (0, 180) deg */
 extern const struct scenario_range scenario_range_frame_rate; /* (0, 1000] Hz */
 extern const struct scenario_range scenario_range_cam_range;  /* (0, 1000] m */
 extern const struct scenario_range scenario_range_step;       /* (0, 0.1] s */
 extern const struct scenario_range scenario_range_time_limit; /* (0, 1e7] s */
 extern const struct scenario_range scenario_range_seed;       /* [0, 2^32-1] */
+extern const struct scenario_range scenario_range_fault_robot; /* [0, MAX-1] */
+extern const struct scenario_range scenario_range_fault_time;  /* [0, 1e7] s */
+extern const struct scenario_range scenario_range_ir_channel;  /* [0, 8] */
+extern const struct scenario_range scenario_range_sonar_channel; /* [0, 4] */
+extern const struct scenario_range scenario_range_ir_counts;     /* [0, 4095] */
+extern const struct scenario_range scenario_range_slip;          /* [0, 10] */
 
 /* 1 when v is finite and inside r. */
 int scenario_range_contains(const struct scenario_range *r, double v);

@@ -60,8 +60,8 @@ out:
 }
 
 /* Line and column (from 1) of byte offset in text. */
-static struct scenario_src src_of_offset(const unsigned char *text,
-					 size_t len, size_t offset)
+static struct scenario_src src_of_offset(const unsigned char *text, size_t len,
+					 size_t offset)
 {
 	struct scenario_src src = { 1, 1 };
 	size_t i;
@@ -93,7 +93,8 @@ static int parser_error(const yaml_parser_t *parser, const char *path,
 
 	switch (parser->error) {
 	case YAML_MEMORY_ERROR:
-		return scenario_error_set(err, path, src_of_offset(text, len, 0),
+		return scenario_error_set(err, path,
+					  src_of_offset(text, len, 0),
 					  "out of memory while parsing");
 	case YAML_READER_ERROR:
 		return scenario_error_set(err, path,
@@ -117,23 +118,32 @@ static int parser_error(const yaml_parser_t *parser, const char *path,
 int yaml_file_load(const char *path, yaml_document_t *doc,
 		   struct scenario_error *err)
 {
-	yaml_parser_t parser;
-	yaml_document_t extra;
-	yaml_node_t *extra_root;
 	unsigned char *text = NULL;
 	size_t len = 0;
-	int ret = -1;
+	int ret;
 
 	memset(doc, 0, sizeof(*doc));
 	if (read_whole_file(path, &text, &len, err))
 		return -1;
-	if (!yaml_parser_initialize(&parser)) {
-		scenario_error_set(err, path, src_of_offset(text, len, 0),
-				   "out of memory");
-		goto out_text;
-	}
-	yaml_parser_set_input_string(&parser, text, len);
+	ret = yaml_text_load(path, text, len, doc, err);
+	free(text);
+	return ret;
+}
 
+int yaml_text_load(const char *path, const unsigned char *text, size_t len,
+		   yaml_document_t *doc, struct scenario_error *err)
+{
+	yaml_parser_t parser;
+	yaml_document_t extra;
+	yaml_node_t *extra_root;
+	int ret = -1;
+
+	memset(doc, 0, sizeof(*doc));
+	if (!yaml_parser_initialize(&parser))
+		return scenario_error_set(err, path,
+					  src_of_offset(text, len, 0),
+					  "out of memory");
+	yaml_parser_set_input_string(&parser, text, len);
 	if (!yaml_parser_load(&parser, doc)) {
 		parser_error(&parser, path, text, len, err);
 		goto out_parser;
@@ -152,7 +162,8 @@ int yaml_file_load(const char *path, yaml_document_t *doc,
 	}
 	extra_root = yaml_document_get_root_node(&extra);
 	if (extra_root) {
-		scenario_error_set(err, path, src_of_mark(extra_root->start_mark),
+		scenario_error_set(err, path,
+				   src_of_mark(extra_root->start_mark),
 				   "a second YAML document: a scenario file "
 				   "holds exactly one");
 		yaml_document_delete(&extra);
@@ -167,7 +178,5 @@ out_doc:
 	memset(doc, 0, sizeof(*doc));
 out_parser:
 	yaml_parser_delete(&parser);
-out_text:
-	free(text);
 	return ret;
 }

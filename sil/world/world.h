@@ -3,8 +3,9 @@
  * robots' bodies, with their IR and sonar sensors modelled on the real
  * Khepera III (docs/physics.md).
  *
- * Single-threaded; one world per run. The world owns every ODE object it
- * creates; world_destroy() frees them all.
+ * Single-threaded but for world_sensing_read() (below); one world per run.
+ * The world owns every ODE object it creates; world_destroy() frees them
+ * all.
  */
 #ifndef SIL_WORLD_H
 #define SIL_WORLD_H
@@ -22,16 +23,16 @@ struct world;
  * height are KHEPERA_RADIUS_M and KHEPERA_HEIGHT_M in scenario.h. */
 #define WORLD_KHEPERA_MASS_KG 0.69
 #define WORLD_KHEPERA_WHEEL_RADIUS_M 0.021
-#define WORLD_KHEPERA_AXLE_M 0.0889      /* between the wheels' contacts */
-#define WORLD_KHEPERA_TOP_SPEED_MPS 0.3  /* a wheel at HAL_WHEEL_PWM_MAX */
-#define WORLD_KHEPERA_TRACTION_MU 0.75   /* tyres on the floor */
+#define WORLD_KHEPERA_AXLE_M 0.0889     /* between the wheels' contacts */
+#define WORLD_KHEPERA_TOP_SPEED_MPS 0.3 /* a wheel at HAL_WHEEL_PWM_MAX */
+#define WORLD_KHEPERA_TRACTION_MU 0.75  /* tyres on the floor */
 #define WORLD_IR_HEIGHT_M 0.027
 #define WORLD_IR_RANGE_M 0.5
-#define WORLD_IR_AMBIENT 7               /* counts with nothing in range */
+#define WORLD_IR_AMBIENT 7 /* counts with nothing in range */
 #define WORLD_SONAR_HEIGHT_M 0.05
-#define WORLD_SONAR_MIN_M 0.2            /* closer reads as this */
-#define WORLD_SONAR_MAX_M 4.0            /* farther is HAL_SONAR_NO_ECHO */
-#define WORLD_HOME_TOUCH_M 0.005         /* slack of world_object_at_home */
+#define WORLD_SONAR_MIN_M 0.2    /* closer reads as this */
+#define WORLD_SONAR_MAX_M 4.0    /* farther is HAL_SONAR_NO_ECHO */
+#define WORLD_HOME_TOUCH_M 0.005 /* slack of world_object_at_home */
 #define WORLD_GRAVITY 9.81
 
 /* Deterministic noise source, one per robot: same seed, same numbers. */
@@ -63,7 +64,23 @@ double world_time(const struct world *w);
 void world_set_wheels(struct world *w, size_t robot, int16_t left_pwm,
 		      int16_t right_pwm);
 void world_set_shell(struct world *w, size_t robot, enum hal_shell colour);
-/* (Both ignore an out-of-range robot index.) */
+/* (Both ignore an out-of-range robot index and a dead robot.) */
+
+/*
+ * Faults (docs/scenarios.md, faults). world_set_wheel_factors() makes each
+ * wheel run at factor times its commanded speed (1 = sound, 0 = a wheel
+ * that only slips), from now on, re-applying the last command; factors
+ * must be finite and >= 0. world_kill_robot() stops both wheels for good
+ * (the motors hold the body like a robot switched off on its wheels:
+ * pushing it takes more than its traction) and freezes its shell colour;
+ * later wheel, factor and shell commands are ignored. The body stays an
+ * obstacle that sensors and cameras see. Out-of-range robots are ignored.
+ */
+void world_set_wheel_factors(struct world *w, size_t robot, double left,
+			     double right);
+void world_kill_robot(struct world *w, size_t robot);
+/* 1 once world_kill_robot() was called for robot, else 0. */
+int world_robot_dead(const struct world *w, size_t robot);
 
 /* IR proximity counts as the robot's dsPIC would report them, with noise
  * drawn from rng (always two draws per sensor, whatever is seen). The
@@ -76,6 +93,42 @@ void world_read_ir(struct world *w, size_t robot, struct world_rng *rng,
  * WORLD_SONAR_MIN_M reads as that. An out-of-range robot reads no echo. */
 void world_read_sonar(struct world *w, size_t robot, struct world_rng *rng,
 		      int16_t out_cm[HAL_SONAR_COUNT]);
+
+/* ---- Sensing in parallel (sense.c) ------------------------------------
+ *
+ * The same IR and sonar readings as world_read_ir() then world_read_sonar()
+ * (bit for bit, the same draws from rng), but readable from several threads
+ * at once: each thread has its own ray and neighbour list, and the world's
+ * geometry is copied once per tick by world_sensing_update().
+ */
+struct world_sensing;
+
+/* For reads from threads 0..thread_count-1 of world w, which must outlive
+ * it. NULL when memory or ODE runs out, w is NULL or thread_count is 0. */
+struct world_sensing *world_sensing_create(struct world *w,
+					   unsigned thread_count);
+void world_sensing_destroy(struct world_sensing *s);
+
+/* Set up (and free) what ODE keeps per thread, on each thread other than
+ * world_create()'s that calls world_sensing_read(). 0, or -1 if ODE
+ * cannot. */
+int world_thread_begin(void);
+void world_thread_end(void);
+
+/* Take the world's geometry as it is now. On one thread, after anything
+ * moved (world_step(), world_place_*()) and before the reads. */
+void world_sensing_update(struct world_sensing *s);
+
+/*
+ * Robot's IR counts and sonar ranges as of the last update, drawing from
+ * rng as world_read_ir() then world_read_sonar() would. Reads on different
+ * threads (each its own thread index, robot and rng) may run at once, with
+ * nothing else touching the world meanwhile. A bad robot or thread index
+ * reads as an out-of-range robot does there.
+ */
+void world_sensing_read(struct world_sensing *s, unsigned thread, size_t robot,
+			struct world_rng *rng, uint16_t ir[HAL_IR_COUNT],
+			int16_t sonar_cm[HAL_SONAR_COUNT]);
 
 struct world_pose {
 	double x, y, yaw;

@@ -24,8 +24,8 @@ enum world_category {
 	WORLD_CAT_RAY = 1u << 5
 };
 
-#define WORLD_CAT_SOLID (WORLD_CAT_STATIC | WORLD_CAT_HOME | \
-			 WORLD_CAT_OBJECT | WORLD_CAT_ROBOT)
+#define WORLD_CAT_SOLID \
+	(WORLD_CAT_STATIC | WORLD_CAT_HOME | WORLD_CAT_OBJECT | WORLD_CAT_ROBOT)
 
 /* One Khepera III: a planar cylinder driven by force-limited motors. */
 struct world_robot {
@@ -34,6 +34,9 @@ struct world_robot {
 	dJointID drive; /* LMotor in the body frame: forward, no side slip */
 	dJointID turn;  /* AMotor about z: the wheels' yaw rate */
 	enum hal_shell shell;
+	int16_t pwm[2];         /* the last wheel command, left and right */
+	double wheel_factor[2]; /* slip faults; 1 = a sound wheel */
+	int dead;               /* world_kill_robot(): ignores commands */
 };
 
 struct world_object {
@@ -53,10 +56,20 @@ struct world_fan {
 	double dir[3][2];
 };
 
-/* A geom near the robot being sensed, with its bounding box. */
+/* A geom near the robot being sensed, with its bounding box and, for an
+ * upright cylinder, its footprint (radius < 0: none known). */
 struct world_near {
 	dGeomID geom;
 	dReal aabb[6];
+	double cx, cy, radius;
+};
+
+/* What one sensor ring casts against: a ray geom in no space, used by one
+ * thread at a time, and the geoms gathered near the robot. */
+struct world_rays {
+	dGeomID ray;
+	const struct world_near *near;
+	size_t count;
 };
 
 struct world {
@@ -69,7 +82,7 @@ struct world {
 	double time_s;
 
 	dGeomID floor;
-	dGeomID *solids; /* boundary walls, then walls, then blocks */
+	dGeomID *solids;         /* boundary walls, then walls, then blocks */
 	struct scene_box *boxes; /* the same, for the scene */
 	size_t solid_count;
 	dGeomID home;
@@ -119,17 +132,31 @@ void world_gather_near(struct world *w, const struct world_robot *r,
 
 /*
  * Distances from robot r's rim along each ray of fan, at height z, to the
- * nearest gathered geom: d[k] for ray k, HUGE_VAL beyond range. Uses the
- * last world_gather_near() for r.
+ * nearest of rays->near: d[k] for ray k, HUGE_VAL beyond range. The list
+ * must hold every solid geom but r's own whose box overlaps the ring's
+ * reach (any more only cost time: the nearest hit is a minimum).
  */
-void world_sensor_fan(struct world *w, const struct world_robot *r,
-		      const struct world_fan *fan, double z, double range,
-		      double d[3]);
+void world_sensor_fan(const struct world_rays *rays,
+		      const struct world_robot *r, const struct world_fan *fan,
+		      double z, double range, double d[3]);
 
 /* ---- ir.c / sonar.c -------------------------------------------------- */
 
 /* Fill w->ir_fans and w->sonar_fans. */
 void world_ir_init(struct world *w);
 void world_sonar_init(struct world *w);
+
+/* The reach of the IR and sonar rings from the robot's centre: a gather
+ * that far finds everything their rays can hit. */
+#define WORLD_IR_REACH_M (KHEPERA_RADIUS_M + WORLD_IR_RANGE_M + 0.05)
+#define WORLD_SONAR_REACH_M (KHEPERA_RADIUS_M + WORLD_SONAR_MAX_M + 0.05)
+
+/* Robot's IR counts and sonar ranges (world_read_ir(), world_read_sonar())
+ * cast against rays, which satisfy world_sensor_fan() for that ring. */
+void world_ir_cast(struct world *w, const struct world_rays *rays, size_t robot,
+		   struct world_rng *rng, uint16_t out[HAL_IR_COUNT]);
+void world_sonar_cast(struct world *w, const struct world_rays *rays,
+		      size_t robot, struct world_rng *rng,
+		      int16_t out_cm[HAL_SONAR_COUNT]);
 
 #endif /* SIL_WORLD_INTERNAL_H */

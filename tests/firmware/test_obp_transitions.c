@@ -117,8 +117,7 @@ static void check_sees_home(void **state)
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.3f, 0.5f, 2.0f);
 	rig_step(&r, 0.05);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE,
-	       OBP_MOVE_AROUND_OBJECT);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 }
 
 /* A guide is a goal too (thesis §3.3: pushers push toward a guide). */
@@ -128,8 +127,7 @@ static void check_sees_guide(void **state)
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
 	rig_at(&r, (double)r.fw.params.scan_duration_s);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE,
-	       OBP_MOVE_AROUND_OBJECT);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 }
 
 /* Fig. 2.3: Push Object --goal seen--> Move Around Object (row 6). */
@@ -412,8 +410,7 @@ static void goal_seen_keeps_the_trail(void **state)
 	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 100.0);
 	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
 	rig_at(&r, 100.05);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE,
-	       OBP_MOVE_AROUND_OBJECT);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 	fake_hal_clear_blobs(&r.hal);
 	see_object_touching();
 	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 200.0);
@@ -448,8 +445,7 @@ static void circling_sees_goal_go_behind_the_object(void **state)
 	fake_hal_clear_blobs(&r.hal);
 	see_object_while_circling();
 	rig_at(&r, 1.6);
-	expect(OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN,
-	       OBP_APPROACH_OBJECT);
+	expect(OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT);
 }
 
 /* A goal that leaves the view far from the object's edge, one seen
@@ -520,7 +516,8 @@ int main(void)
 		cmocka_unit_test_setup(move_around_loses_object, setup),
 		cmocka_unit_test_setup(search_ignores_goal, setup),
 		cmocka_unit_test_setup(new_behaviours_are_off_by_default, setup),
-		cmocka_unit_test_setup(approach_to_a_crowded_side_rests, setup_on),
+		cmocka_unit_test_setup(approach_to_a_crowded_side_rests,
+				       setup_on),
 		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup_on),
 		cmocka_unit_test_setup(pushing_a_robot_rests, setup_on),
 		cmocka_unit_test_setup(rest_ends_in_search, setup_on),

@@ -49,12 +49,12 @@ static void every_option_lands_in_its_field(void **state)
 	(void)state;
 	assert_int_equal(PARSE("--i2c", "/dev/i2c-3", "--camera", "/dev/v1",
 			       "--camera-size", "320x240", "--band-row", "17",
-			       "--band-rows", "4", "--fov-deg", "90",
-			       "--tick", "0.1", "--seed", "0x10",
-			       "--max-faults", "5", "--max-steps", "1000",
-			       "--max-speed", "250", "--sonar-mask", "4",
-			       "--shell-green", "/g", "--shell-orange", "/o",
-			       "--probe", "--quiet", "--no-camera"),
+			       "--band-rows", "4", "--fov-deg", "90", "--tick",
+			       "0.1", "--seed", "0x10", "--max-faults", "5",
+			       "--max-steps", "1000", "--max-speed", "250",
+			       "--sonar-mask", "4", "--shell-green", "/g",
+			       "--shell-orange", "/o", "--probe", "--quiet",
+			       "--no-camera"),
 			 KHEPERA_FW_ARGS_RUN);
 	assert_string_equal(o.i2c, "/dev/i2c-3");
 	assert_string_equal(o.camera.device, "/dev/v1");
@@ -109,7 +109,8 @@ static void ranges_hold_at_both_ends(void **state)
 	assert_int_equal(PARSE("--seed", "4294967296"), KHEPERA_FW_ARGS_BAD);
 	assert_int_equal(PARSE("--camera-size", "1280x4096"),
 			 KHEPERA_FW_ARGS_RUN);
-	assert_int_equal(PARSE("--camera-size", "1281x10"), KHEPERA_FW_ARGS_BAD);
+	assert_int_equal(PARSE("--camera-size", "1281x10"),
+			 KHEPERA_FW_ARGS_BAD);
 	assert_int_equal(PARSE("--camera-size", "0x10"), KHEPERA_FW_ARGS_BAD);
 	assert_int_equal(PARSE("--camera-size", "10x0"), KHEPERA_FW_ARGS_BAD);
 }
