@@ -68,6 +68,13 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(corridor_sonar_max_m, 0),
 	METRES(guide_wall_clearance_m, 0),
 	ROW(guide_centred_frac, FW_PARAM_FLOAT, 0, 100, 0, ""),
+	SECONDS(rest_s, 0),
+	ROW(rest_crowd_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
+	SHARE(rest_near_frac, 0),
+	SECONDS(trail_repair_s, 0),
+	SECONDS(guide_wait_max_s, 0),
+	ROW(abandon_max, FW_PARAM_UINT8, 0, 255, 0, ""),
+	SWITCH(keep_goal),
 };
 
 const size_t fw_param_count = sizeof(fw_param_table) /

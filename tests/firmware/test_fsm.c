@@ -46,11 +46,11 @@ static void reset_starts_afresh(void **state)
 	assert_true(rec.entered_s == 7.0);
 	assert_int_equal(rec.last_transition, FSM_NO_TRANSITION);
 	assert_int_equal(rec.transition_count, 0);
-	/* The last row of a table is found too. */
+	/* The last row of a table is found too (keep_goal's row). */
 	fsm_reset(&rec, OBP_MOVE_AROUND_OBJECT, 0.0);
-	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_OBJECT_LOST, 1.0),
+	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_GOAL_HIDDEN, 1.0),
 			 OBP_TRANSITION_COUNT - 1);
-	assert_int_equal(rec.state, OBP_SEARCH_OBJECT);
+	assert_int_equal(rec.state, OBP_APPROACH_OBJECT);
 }
 
 static void unknown_event_changes_nothing(void **state)
@@ -87,7 +87,7 @@ static void names_are_bounded(void **state)
 	assert_string_equal(fsm_state_name(&guide_table, GUIDE_STATE_COUNT),
 			    "?");
 	assert_string_equal(fsm_state_name(&obp_table, OBP_STATE_COUNT - 1),
-			    "push/move-around-object");
+			    "push/trail-lost");
 	assert_string_equal(fsm_event_name(&mode_table, 99), "?");
 	assert_string_equal(fsm_event_name(&obp_table, OBP_EVENT_COUNT), "?");
 	assert_string_equal(fsm_event_name(&obp_table, OBP_EV_TIMEOUT),
@@ -122,7 +122,8 @@ static void tables_are_well_formed(void **state)
 }
 
 /* Every state of every table can be left, except Guide Mode's Done, which
- * hands over to Push Mode. */
+ * hands over to Push Mode, and Push Mode's Trail Lost, which hands over to
+ * Guide Mode (docs/firmware.md). */
 static void only_done_is_final(void **state)
 {
 	size_t t, s, i;
@@ -136,7 +137,8 @@ static void only_done_is_final(void **state)
 
 			for (i = 0; i < tb->transition_count; i++)
 				leaves |= tb->transitions[i].from == s;
-			if (tb == &guide_table && s == GUIDE_DONE)
+			if ((tb == &guide_table && s == GUIDE_DONE) ||
+			    (tb == &obp_table && s == OBP_TRAIL_LOST))
 				assert_false(leaves);
 			else if (!leaves)
 				fail_msg("%s: %s cannot be left", tb->name,
