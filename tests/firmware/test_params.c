@@ -60,6 +60,14 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(abandon_on_any_robot, 0);
 	EQ(explore_goal_timeout_s, 900.0f);
 	EQ(join_when_goal_near, 1);
+	/* Issue #10's behaviours: off by default. */
+	EQ(rest_s, 0.0f);
+	EQ(rest_crowd_robots, 2);
+	EQ(rest_near_frac, 0.5f);
+	EQ(trail_repair_s, 0.0f);
+	EQ(guide_wait_max_s, 0.0f);
+	EQ(abandon_max, 0);
+	EQ(keep_goal, 0);
 }
 
 /* Thesis Table 4.1, rows IR1..IR9, columns Motor 1 and Motor 2. */
