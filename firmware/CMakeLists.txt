@@ -12,3 +12,6 @@ add_library(firmware STATIC
 target_include_directories(firmware PUBLIC interface ${PROJECT_SOURCE_DIR}/hal)
 target_link_libraries(firmware PRIVATE m)
 khepera_c99(firmware)
+# Every implicit float-to-double promotion is a double-precision library
+# call on the robot's soft-float ARM: the firmware writes each one out.
+target_compile_options(firmware PRIVATE -Wconversion -Wdouble-promotion)

@@ -49,7 +49,8 @@ static void check_home_object(struct fw *fw, const struct percept *pc)
 	motion_turn(1, fw->params.turn_pwm, &fw->command);
 
 	if (!(m->seen_home && m->seen_object) &&
-	    fsm_time_in_state(&m->rec, pc->now_s) < fw->params.scan_duration_s)
+	    fsm_time_in_state(&m->rec, pc->now_s) <
+		    (double)fw->params.scan_duration_s)
 		return;
 	if (m->seen_object)
 		event = m->seen_home ? MODE_EV_SAW_BOTH :

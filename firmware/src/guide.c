@@ -51,7 +51,8 @@ static const struct fsm_transition guide_transitions[] = {
 
 static int object_lost(const struct guide_ctx *ctx, const struct fsm_io *io)
 {
-	return io->pc->now_s - ctx->object_seen_s > io->p->target_lost_s;
+	return io->pc->now_s - ctx->object_seen_s >
+	       (double)io->p->target_lost_s;
 }
 
 static double in_state(const struct guide_ctx *ctx, const struct fsm_io *io)
@@ -87,8 +88,8 @@ static void explore_entry(void *c, const struct fsm_io *io)
 	motion_walk_reset(&ctx->walk, io->rng, io->p, now_s);
 	/* Leave the object (or the abandoned goal) behind first. */
 	ctx->walk.turn_dir = fw_rng_sign(io->rng);
-	ctx->walk.phase_end_s = now_s +
-				LEAVE_TURN_SHARE * io->p->scan_duration_s;
+	ctx->walk.phase_end_s = now_s + LEAVE_TURN_SHARE *
+						(double)io->p->scan_duration_s;
 	ctx->walk.wall_side = 0;
 }
 
@@ -129,7 +130,7 @@ static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
 		return GUIDE_EV_GOAL_SEEN;
 	/* 0: never give up (the thesis). */
 	if (io->p->explore_goal_timeout_s > 0.0f &&
-	    in_state(c, io) > io->p->explore_goal_timeout_s)
+	    in_state(c, io) > (double)io->p->explore_goal_timeout_s)
 		return GUIDE_EV_TIMEOUT;
 	return FSM_NO_EVENT;
 }
@@ -160,7 +161,7 @@ static uint8_t approach_object_event(const void *c, const struct fsm_io *io)
 		return GUIDE_EV_OBJECT_REACHED;
 	if (object_lost(ctx, io))
 		return GUIDE_EV_OBJECT_LOST;
-	return in_state(ctx, io) > io->p->approach_timeout_s ?
+	return in_state(ctx, io) > (double)io->p->approach_timeout_s ?
 		       GUIDE_EV_TIMEOUT :
 		       FSM_NO_EVENT;
 }
@@ -188,8 +189,9 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 {
 	if (io->pc->goal.visible)
 		return GUIDE_EV_GOAL_SEEN;
-	return in_state(c, io) >= io->p->scan_duration_s ? GUIDE_EV_NO_GOAL :
-							   FSM_NO_EVENT;
+	return in_state(c, io) >= (double)io->p->scan_duration_s ?
+		       GUIDE_EV_NO_GOAL :
+		       FSM_NO_EVENT;
 }
 
 /* ---- Approach Home or a guide --------------------------------------- */
@@ -223,7 +225,7 @@ static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 	if (pc->goal.visible && pc->robot_in_line_of_sight &&
 	    (io->p->abandon_max == 0 || ctx->abandons < io->p->abandon_max))
 		return GUIDE_EV_ROBOT_IN_SIGHT;
-	if (pc->now_s - ctx->goal_seen_s > io->p->target_lost_s)
+	if (pc->now_s - ctx->goal_seen_s > (double)io->p->target_lost_s)
 		return GUIDE_EV_GOAL_LOST;
 	return placed(io->p, pc) ? GUIDE_EV_PLACED : FSM_NO_EVENT;
 }
@@ -264,7 +266,7 @@ static uint8_t light_event(const void *c, const struct fsm_io *io)
 		return GUIDE_EV_OBJECT_SEEN;
 	return io->p->guide_wait_max_s > 0.0f &&
 			       io->pc->now_s - ctx->object_seen_s >
-				       io->p->guide_wait_max_s ?
+				       (double)io->p->guide_wait_max_s ?
 		       GUIDE_EV_TIMEOUT :
 		       FSM_NO_EVENT;
 }

@@ -1,6 +1,8 @@
 /*
  * motion.c - movement primitives (motion.h).
  */
+#include <math.h>
+
 #include "motion.h"
 
 /* A sonar with no echo counts as a wall this far (hal.h: about the
@@ -22,7 +24,7 @@ static const uint8_t table_row_sensor[FW_BRAITENBERG_ROWS] = {
 
 static int16_t clamp_pwm(float v)
 {
-	if (v != v) /* NaN: a broken input must not move the robot */
+	if (isnan(v)) /* a broken input must not move the robot */
 		return 0;
 	if (v > HAL_WHEEL_PWM_MAX)
 		return HAL_WHEEL_PWM_MAX;
@@ -54,7 +56,8 @@ void motion_walk_reset(struct walk_ctx *walk, struct fw_rng *rng,
 		       const struct fw_params *p, double now_s)
 {
 	walk->turn_dir = 0;
-	walk->phase_end_s = now_s + fw_rng_range(rng, p->walk_straight_min_s,
+	walk->phase_end_s = now_s +
+			    (double)fw_rng_range(rng, p->walk_straight_min_s,
 						 p->walk_straight_max_s);
 }
 
@@ -88,9 +91,10 @@ void motion_random_walk(struct walk_ctx *walk, struct fw_rng *rng,
 	    (blocked || pc->now_s >= walk->phase_end_s)) {
 		walk->turn_dir = blocked ? escape_direction(rng, p, pc) :
 					   fw_rng_sign(rng);
-		walk->phase_end_s = pc->now_s +
-				    fw_rng_range(rng, p->walk_turn_min_s,
-						 p->walk_turn_max_s);
+		walk->phase_end_s =
+			pc->now_s +
+			(double)fw_rng_range(rng, p->walk_turn_min_s,
+					     p->walk_turn_max_s);
 	}
 	if (walk->turn_dir != 0) {
 		motion_turn(walk->turn_dir, p->turn_pwm, cmd);

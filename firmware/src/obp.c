@@ -61,7 +61,8 @@ static const struct fsm_transition obp_transitions[] = {
 /* Time since the object was last in view is over the limit. */
 static int object_lost(const struct obp_ctx *ctx, const struct fsm_io *io)
 {
-	return io->pc->now_s - ctx->object_seen_s > io->p->target_lost_s;
+	return io->pc->now_s - ctx->object_seen_s >
+	       (double)io->p->target_lost_s;
 }
 
 static double in_state(const struct obp_ctx *ctx, const struct fsm_io *io)
@@ -125,7 +126,7 @@ static uint8_t approach_event(const void *c, const struct fsm_io *io)
 		return OBP_EV_OBJECT_REACHED;
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
-	return in_state(ctx, io) > io->p->approach_timeout_s ?
+	return in_state(ctx, io) > (double)io->p->approach_timeout_s ?
 		       OBP_EV_TIMEOUT :
 		       FSM_NO_EVENT;
 }
@@ -167,7 +168,7 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 
 	if (io->pc->goal.visible)
 		return OBP_EV_GOAL_VISIBLE;
-	if (in_state(ctx, io) < io->p->scan_duration_s)
+	if (in_state(ctx, io) < (double)io->p->scan_duration_s)
 		return FSM_NO_EVENT;
 	/* No goal from anywhere near the object for minutes: no trail
 	 * leads here (its last guide joined, or the object was pushed off
@@ -201,8 +202,9 @@ static uint8_t push_event(const void *c, const struct fsm_io *io)
 	if (pc->object.visible && !pc->front_contact &&
 	    pc->object.width_frac < io->p->object_reached_frac)
 		return OBP_EV_CONTACT_LOST;
-	return in_state(ctx, io) > io->p->push_check_s ? OBP_EV_TIMEOUT :
-							 FSM_NO_EVENT;
+	return in_state(ctx, io) > (double)io->p->push_check_s ?
+		       OBP_EV_TIMEOUT :
+		       FSM_NO_EVENT;
 }
 
 static void push_act(void *c, const struct fsm_io *io)
@@ -253,7 +255,7 @@ static void move_around_act(void *c, const struct fsm_io *io)
 
 	/* Back off first, then circle at a distance: sliding along the
 	 * object would push it from the wrong side. */
-	if (in_state(ctx, io) < p->move_around_backoff_s) {
+	if (in_state(ctx, io) < (double)p->move_around_backoff_s) {
 		io->cmd->left_pwm = (int16_t)-p->cruise_pwm;
 		io->cmd->right_pwm = (int16_t)-p->cruise_pwm;
 		return;
@@ -285,8 +287,8 @@ static void rest_entry(void *c, const struct fsm_io *io)
 	motion_walk_reset(&ctx->walk, io->rng, p, now_s);
 	/* After backing off, a half turn puts the object behind. */
 	ctx->walk.turn_dir = fw_rng_sign(io->rng);
-	ctx->walk.phase_end_s = now_s + p->move_around_backoff_s +
-				0.5 * p->scan_duration_s;
+	ctx->walk.phase_end_s = now_s + (double)p->move_around_backoff_s +
+				0.5 * (double)p->scan_duration_s;
 }
 
 static uint8_t rest_event(const void *c, const struct fsm_io *io)
@@ -301,7 +303,7 @@ static void rest_act(void *c, const struct fsm_io *io)
 {
 	struct obp_ctx *ctx = c;
 
-	if (in_state(ctx, io) < io->p->move_around_backoff_s) {
+	if (in_state(ctx, io) < (double)io->p->move_around_backoff_s) {
 		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
 		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
 		return;
@@ -386,10 +388,11 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	ctx->goal_by_object_s = -1.0;
 	/* Drawn only when on: switched off, the random numbers (and so
 	 * every run) are those of the controller without it. */
-	ctx->repair_after_s = p->trail_repair_s > 0.0f ?
-				      fw_rng_range(rng, p->trail_repair_s,
-						   2.0f * p->trail_repair_s) :
-				      0.0;
+	ctx->repair_after_s =
+		p->trail_repair_s > 0.0f ?
+			(double)fw_rng_range(rng, p->trail_repair_s,
+					     2.0f * p->trail_repair_s) :
+			0.0;
 	ctx->object_bearing = 0.0f;
 	ctx->circle_dir = 1;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
@@ -415,7 +418,8 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 		return OBP_REPAIR_TRAIL;
 
 	if (ctx->rec.state == OBP_SEARCH_OBJECT && p->search_timeout_s > 0.0f &&
-	    fsm_time_in_state(&ctx->rec, pc->now_s) > p->search_timeout_s)
+	    fsm_time_in_state(&ctx->rec, pc->now_s) >
+		    (double)p->search_timeout_s)
 		return OBP_GAVE_UP;
 	return OBP_CONTINUE;
 }
