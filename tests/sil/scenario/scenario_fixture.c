@@ -137,3 +137,34 @@ void fixture_assert_in_start_area(const struct scenario *sc)
 		assert_true(p->y + r <= sc->robots.start_area.y1);
 	}
 }
+
+void fixture_expect_error_at_path(const char *path, int line, int column,
+				  const char *needle)
+{
+	struct scenario_error err;
+	struct scenario *sc;
+	char msg[1024];
+
+	memset(&err, 0, sizeof(err));
+	sc = scenario_load(path, &err);
+	if (sc) {
+		scenario_free(sc);
+		fail_msg("%s loaded, but should fail with \"%s\"", path,
+			 needle);
+	}
+	scenario_error_format(&err, msg, sizeof(msg));
+	if (err.line != line || err.column != column ||
+	    !strstr(err.message, needle))
+		fail_msg("got   %s\nwant  %d:%d: ...%s...", msg, line, column,
+			 needle);
+	assert_string_equal(err.file, path);
+}
+
+void fixture_expect_error(const char *name, const char *yaml, int line,
+			  int column, const char *needle)
+{
+	char path[512];
+
+	fixture_write(path, sizeof(path), name, yaml);
+	fixture_expect_error_at_path(path, line, column, needle);
+}

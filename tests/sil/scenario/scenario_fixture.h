@@ -20,6 +20,15 @@ void fixture_write(char *path, size_t len, const char *name, const char *text);
 /* Load text (written as <name>.yaml) and fail the test unless it loads. */
 struct scenario *fixture_load(const char *name, const char *text);
 
+/* Fail the running test unless loading path fails at line:column with a
+ * message containing needle, naming path as the file. */
+void fixture_expect_error_at_path(const char *path, int line, int column,
+				  const char *needle);
+
+/* The same for text written as <name>.yaml (fixture_write()). */
+void fixture_expect_error(const char *name, const char *yaml, int line,
+			  int column, const char *needle);
+
 /* Fail the running test unless every robot pose lies inside the arena and
  * keeps at least gap metres from walls, blocks, Home, the object and the
  * other robots. The geometry is worked out here again, independently of

@@ -30,24 +30,10 @@
 static void expect_error(const char *name, const char *faults, int line,
 			 int column, const char *needle)
 {
-	struct scenario_error err;
-	struct scenario *sc;
-	char path[512], msg[1024], text[2048];
+	char text[2048];
 
 	snprintf(text, sizeof(text), "%s%s", BASE, faults);
-	fixture_write(path, sizeof(path), name, text);
-	memset(&err, 0, sizeof(err));
-	sc = scenario_load(path, &err);
-	if (sc) {
-		scenario_free(sc);
-		fail_msg("%s loaded, but should fail with \"%s\"", name,
-			 needle);
-	}
-	scenario_error_format(&err, msg, sizeof(msg));
-	if (err.line != line || err.column != column ||
-	    !strstr(err.message, needle))
-		fail_msg("got   %s\nwant  %d:%d: ...%s...", msg, line, column,
-			 needle);
+	fixture_expect_error(name, text, line, column, needle);
 }
 
 static void test_every_kind_reads(void **state)

@@ -21,28 +21,6 @@
 	"object: {position: [3, 3]}\n" \
 	"robots: {count: 2, start_area: {min: [1, 1], max: [2, 2]}}\n"
 
-static void expect_error(const char *name, const char *yaml, int line,
-			 int column, const char *needle)
-{
-	struct scenario_error err;
-	struct scenario *sc;
-	char path[512], msg[1024];
-
-	fixture_write(path, sizeof(path), name, yaml);
-	memset(&err, 0, sizeof(err));
-	sc = scenario_load(path, &err);
-	if (sc) {
-		scenario_free(sc);
-		fail_msg("%s loaded, but should fail with \"%s\"", path,
-			 needle);
-	}
-	scenario_error_format(&err, msg, sizeof(msg));
-	if (err.line != line || err.column != column ||
-	    !strstr(err.message, needle))
-		fail_msg("got   %s\nwant  %d:%d: ...%s...", msg, line, column,
-			 needle);
-}
-
 static void test_without_section_defaults(void **state)
 {
 	struct scenario *sc = fixture_load("fw_none", BASE);
@@ -118,42 +96,52 @@ static void test_preset_then_fields_in_any_order(void **state)
 static void test_bad_sections(void **state)
 {
 	(void)state;
-	expect_error("fw_unknown", BASE "firmware:\n  guide_spacin: 2\n", 6, 3,
-		     "unknown firmware parameter 'guide_spacin' (did you "
-		     "mean 'guide_spacing_m'?)");
-	expect_error("fw_quoted", BASE "firmware:\n  guide_spacing_m: '3'\n", 6,
-		     20, "firmware.guide_spacing_m: expected a number");
-	expect_error("fw_fraction",
-		     BASE "firmware:\n  abandon_on_any_robot: 0.5\n", 6, 25,
-		     "firmware.abandon_on_any_robot: expected a whole number");
-	expect_error("fw_range", BASE "firmware:\n  cruise_pwm: 1001\n", 6, 15,
-		     "firmware.cruise_pwm must be >= 0 and <= 1000, not "
-		     "1001");
-	expect_error("fw_switch", BASE "firmware:\n  abandon_on_any_robot: 2\n",
-		     6, 25, "must be >= 0 and <= 1");
-	expect_error("fw_negative", BASE "firmware:\n  guide_spacing_m: -1\n",
-		     6, 20, "firmware.guide_spacing_m must be > 0");
-	expect_error("fw_preset", BASE "firmware:\n  preset: thesiss\n", 6, 11,
-		     "unknown preset 'thesiss'; known: default, thesis");
-	expect_error("fw_list", BASE "firmware: [1, 2]\n", 5, 11,
-		     "firmware: expected a mapping");
-	expect_error("fw_rows",
-		     BASE "firmware:\n  braitenberg_weights: [[1, 2]]\n", 6, 24,
-		     "expected 9 rows (IR1..IR9)");
-	expect_error("fw_cols",
-		     BASE
-		     "firmware:\n  braitenberg_weights: [[1, 2], [1], [1, 2],"
+	fixture_expect_error("fw_unknown",
+			     BASE "firmware:\n  guide_spacin: 2\n", 6, 3,
+			     "unknown firmware parameter 'guide_spacin' (did you "
+			     "mean 'guide_spacing_m'?)");
+	fixture_expect_error("fw_quoted",
+			     BASE "firmware:\n  guide_spacing_m: '3'\n", 6, 20,
+			     "firmware.guide_spacing_m: expected a number");
+	fixture_expect_error(
+		"fw_fraction", BASE "firmware:\n  abandon_on_any_robot: 0.5\n",
+		6, 25,
+		"firmware.abandon_on_any_robot: expected a whole number");
+	fixture_expect_error("fw_range", BASE "firmware:\n  cruise_pwm: 1001\n",
+			     6, 15,
+			     "firmware.cruise_pwm must be >= 0 and <= 1000, not "
+			     "1001");
+	fixture_expect_error("fw_switch",
+			     BASE "firmware:\n  abandon_on_any_robot: 2\n", 6,
+			     25, "must be >= 0 and <= 1");
+	fixture_expect_error("fw_negative",
+			     BASE "firmware:\n  guide_spacing_m: -1\n", 6, 20,
+			     "firmware.guide_spacing_m must be > 0");
+	fixture_expect_error("fw_preset", BASE "firmware:\n  preset: thesiss\n",
+			     6, 11,
+			     "unknown preset 'thesiss'; known: default, thesis");
+	fixture_expect_error("fw_list", BASE "firmware: [1, 2]\n", 5, 11,
+			     "firmware: expected a mapping");
+	fixture_expect_error("fw_rows",
+			     BASE
+			     "firmware:\n  braitenberg_weights: [[1, 2]]\n",
+			     6, 24, "expected 9 rows (IR1..IR9)");
+	fixture_expect_error(
+		"fw_cols",
+		BASE "firmware:\n  braitenberg_weights: [[1, 2], [1], [1, 2],"
 		     " [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2]]\n",
-		     6, 33,
-		     "braitenberg_weights[1]: expected [motor 1, motor 2]");
-	expect_error("fw_weight",
-		     BASE "firmware:\n  braitenberg_weights: [[1, 2], [1, x], "
-			  "[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], "
-			  "[1, 2]]\n",
-		     6, 37, "braitenberg_weights[1][1]: expected a number");
-	expect_error("fw_twice",
-		     BASE "firmware:\n  cruise_pwm: 1\n  cruise_pwm: 2\n", 7, 3,
-		     "duplicate key 'cruise_pwm'");
+		6, 33, "braitenberg_weights[1]: expected [motor 1, motor 2]");
+	fixture_expect_error("fw_weight",
+			     BASE
+			     "firmware:\n  braitenberg_weights: [[1, 2], [1, x], "
+			     "[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, 2], "
+			     "[1, 2]]\n",
+			     6, 37,
+			     "braitenberg_weights[1][1]: expected a number");
+	fixture_expect_error("fw_twice",
+			     BASE
+			     "firmware:\n  cruise_pwm: 1\n  cruise_pwm: 2\n",
+			     7, 3, "duplicate key 'cruise_pwm'");
 }
 
 static void test_set_option(void **state)
