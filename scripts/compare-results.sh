@@ -61,7 +61,15 @@ def result(d):
         return {}
 ra, rb = result(a), result(b)
 skip = {"wall_time_s", "real_time_factor"}
-bad += ["result.json:" + k for k in ra if k in rb and k not in skip and ra[k] != rb[k]]
+def differ(x, y, path):
+    # A key only one side has (a parameter added since) is not a difference.
+    if isinstance(x, dict) and isinstance(y, dict):
+        for k in x:
+            if k in y and path + k not in skip:
+                differ(x[k], y[k], path + k + ".")
+    elif x != y:
+        bad.append("result.json:" + path.rstrip("."))
+differ(ra, rb, "")
 for x in bad:
     print("compare-results: %s differs: %s" % (name, x))
 sys.exit(1 if bad else 0)

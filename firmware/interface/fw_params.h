@@ -41,6 +41,11 @@ struct fw_params {
 	float follow_wall_m;   /* wall following: keep this far from it */
 	float follow_lost_m;   /* side sonar beyond this: the wall fell away */
 	float follow_turn_rad; /* bearing of the arc round a corner */
+	float seek_follow_share; /* chance an explorer looking for the object
+				    follows a wall (ours; 0 = the thesis's
+				    random walk) */
+	float follow_max_s;      /* wall following ends after this long, then
+				    a random walk; 0 = never */
 
 	/* What the camera tells apart */
 	float object_reached_frac; /* blue blob this share of the image */
@@ -95,12 +100,21 @@ struct fw_params {
 				     Guide Mode; 0 = never */
 	float guide_wait_max_s;    /* a guide that has not seen the object
 				     this long explores again; 0 = never */
+	float abandon_wait_s;      /* a would-be guide with a robot in its
+				     line of sight stops and waits this long
+				     for it to pass before abandoning; 0 =
+				     abandon at once (thesis) */
 	uint8_t abandon_max;       /* after this many abandons in a row a
 				     would-be guide stands anyway; 0 = always
 				     abandon (thesis) */
 	uint8_t keep_goal;         /* 1: a circling pusher that sees the goal
 				     slip behind the object approaches there
 				     at once; 0 = circle the drawn time */
+	float push_wall_m;         /* a pusher with a wall this near on one
+				     side (90-degree sonar) ... */
+	float push_wall_offset_rad; /* ... aims this far off the object's
+				     centre toward it, so the push slides
+				     the object off the wall; 0 = straight */
 };
 
 /* The defaults documented in docs/firmware.md. */

@@ -49,7 +49,9 @@ struct guide_ctx {
 	double goal_seen_s;
 	float object_bearing;
 	int8_t turn_dir;
-	uint8_t abandons; /* line-of-sight abandons since it last stood */
+	uint8_t abandons;    /* line-of-sight abandons since it last stood */
+	double los_clear_s;  /* last tick no robot stood in the line of sight */
+	double follow_end_s; /* wall following ends (follow_max_s > 0) */
 };
 
 enum guide_outcome {

@@ -78,6 +78,13 @@ void motion_steer(const struct fw_params *p, const struct percept *pc,
 float motion_corridor_correction(const struct fw_params *p,
 				 const struct percept *pc);
 
+/*
+ * Which side a wall is near, for pushing: +1 left, -1 right, when that
+ * side's 90-degree sonar echoes within params.push_wall_m and the other
+ * side's does not; 0 when neither or both do, or push_wall_m is 0.
+ */
+int motion_near_wall_side(const struct fw_params *p, const struct percept *pc);
+
 /* Turn on the spot: dir +1 left (counter-clockwise), -1 right. */
 void motion_turn(int dir, int16_t pwm, struct fw_command *cmd);
 

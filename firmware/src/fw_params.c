@@ -85,6 +85,11 @@ struct fw_params fw_params_default(void)
 	p.trail_repair_s = 0.0f;
 	p.guide_wait_max_s = 0.0f;
 	p.abandon_max = 0;
+	p.abandon_wait_s = 0.0f;
 	p.keep_goal = 0;
+	p.push_wall_m = 0.0f;
+	p.seek_follow_share = 0.0f;
+	p.follow_max_s = 0.0f;
+	p.push_wall_offset_rad = 0.0f;
 	return p;
 }

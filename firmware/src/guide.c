@@ -80,24 +80,37 @@ static void stop_act(void *c, const struct fsm_io *io)
 
 /* ---- Explore for Object / for Home or a guide ----------------------- */
 
-static void explore_entry(void *c, const struct fsm_io *io)
+/* Leave the object (or the abandoned goal) behind first. */
+static void leave_entry(struct guide_ctx *ctx, const struct fsm_io *io)
 {
-	struct guide_ctx *ctx = c;
 	double now_s = io->pc->now_s;
 
 	motion_walk_reset(&ctx->walk, io->rng, io->p, now_s);
-	/* Leave the object (or the abandoned goal) behind first. */
 	ctx->walk.turn_dir = fw_rng_sign(io->rng);
 	ctx->walk.phase_end_s = now_s + LEAVE_TURN_SHARE *
 						(double)io->p->scan_duration_s;
 	ctx->walk.wall_side = 0;
 }
 
-static void explore_object_act(void *c, const struct fsm_io *io)
+/* With chance share, walk along a wall (either side) rather than wander,
+ * for at most follow_max_s. */
+static void maybe_follow_wall(struct guide_ctx *ctx, const struct fsm_io *io,
+			      float share)
+{
+	if (fw_rng_range(io->rng, 0.0f, 1.0f) < share) {
+		ctx->walk.wall_side = fw_rng_sign(io->rng);
+		ctx->follow_end_s = io->pc->now_s + (double)io->p->follow_max_s;
+	}
+}
+
+static void explore_entry(void *c, const struct fsm_io *io)
 {
 	struct guide_ctx *ctx = c;
 
-	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
+	leave_entry(ctx, io);
+	/* Drawn only when on, so that off, every run is as before. */
+	if (io->p->seek_follow_share > 0.0f)
+		maybe_follow_wall(ctx, io, io->p->seek_follow_share);
 }
 
 /* Some explorers walking back from the object follow a wall. */
@@ -105,9 +118,27 @@ static void explore_goal_entry(void *c, const struct fsm_io *io)
 {
 	struct guide_ctx *ctx = c;
 
-	explore_entry(ctx, io);
-	if (fw_rng_range(io->rng, 0.0f, 1.0f) < io->p->follow_share)
-		ctx->walk.wall_side = fw_rng_sign(io->rng);
+	leave_entry(ctx, io);
+	maybe_follow_wall(ctx, io, io->p->follow_share);
+}
+
+/* Along the wall chosen on entry (after the half turn away from the
+ * object), else a random walk. */
+static void explore_act(void *c, const struct fsm_io *io)
+{
+	struct guide_ctx *ctx = c;
+
+	if (ctx->walk.wall_side != 0 && io->p->follow_max_s > 0.0f &&
+	    io->pc->now_s >= ctx->follow_end_s)
+		ctx->walk.wall_side = 0;
+	if (ctx->walk.wall_side != 0 &&
+	    !(ctx->walk.turn_dir != 0 &&
+	      io->pc->now_s < ctx->walk.phase_end_s)) {
+		ctx->walk.turn_dir = 0;
+		motion_wall_follow(&ctx->walk, io->p, io->pc, io->cmd);
+		return;
+	}
+	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
 }
 
 /* The goal in view is within the spacing a guide keeps from it. */
@@ -133,22 +164,6 @@ static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
 	    in_state(c, io) > (double)io->p->explore_goal_timeout_s)
 		return GUIDE_EV_TIMEOUT;
 	return FSM_NO_EVENT;
-}
-
-static void explore_goal_act(void *c, const struct fsm_io *io)
-{
-	struct guide_ctx *ctx = c;
-
-	/* Some explorers walk back along a wall (after the half turn away
-	 * from the object), the others wander. */
-	if (ctx->walk.wall_side != 0 &&
-	    !(ctx->walk.turn_dir != 0 &&
-	      io->pc->now_s < ctx->walk.phase_end_s)) {
-		ctx->walk.turn_dir = 0;
-		motion_wall_follow(&ctx->walk, io->p, io->pc, io->cmd);
-		return;
-	}
-	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
 }
 
 /* ---- Approach Object ------------------------------------------------ */
@@ -215,14 +230,22 @@ static int placed(const struct fw_params *p, const struct percept *pc)
 	return goal_within_spacing(p, pc);
 }
 
+/* Another robot stands between this one and the goal in view. */
+static int los_blocked(const struct percept *pc)
+{
+	return pc->goal.visible && pc->robot_in_line_of_sight;
+}
+
 static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 {
 	const struct guide_ctx *ctx = c;
 	const struct percept *pc = io->pc;
 
 	/* The thesis abandons every time; after abandon_max abandons in a
-	 * row the robot stands anyway, or a crowd would starve the trail. */
-	if (pc->goal.visible && pc->robot_in_line_of_sight &&
+	 * row the robot stands anyway, or a crowd would starve the trail.
+	 * A robot only passing through the line of sight is waited for. */
+	if (los_blocked(pc) &&
+	    pc->now_s - ctx->los_clear_s >= (double)io->p->abandon_wait_s &&
 	    (io->p->abandon_max == 0 || ctx->abandons < io->p->abandon_max))
 		return GUIDE_EV_ROBOT_IN_SIGHT;
 	if (pc->now_s - ctx->goal_seen_s > (double)io->p->target_lost_s)
@@ -235,7 +258,10 @@ static void approach_goal_act(void *c, const struct fsm_io *io)
 	const struct percept *pc = io->pc;
 
 	(void)c;
-	if (!pc->goal.visible) {
+	/* Waiting for a robot in the line of sight to pass: stand still,
+	 * or the two meet. */
+	if (!pc->goal.visible ||
+	    (los_blocked(pc) && io->p->abandon_wait_s > 0.0f)) {
 		motion_stop(io->cmd);
 		return;
 	}
@@ -309,7 +335,7 @@ static const struct fsm_state guide_states[] = {
 		.name = "guide/explore-for-object",
 		.on_entry = explore_entry,
 		.pick_event = object_seen_event,
-		.act = explore_object_act,
+		.act = explore_act,
 	},
 	[GUIDE_APPROACH_OBJECT] = {
 		.name = "guide/approach-object",
@@ -325,7 +351,7 @@ static const struct fsm_state guide_states[] = {
 		.name = "guide/explore-for-goal",
 		.on_entry = explore_goal_entry,
 		.pick_event = explore_goal_event,
-		.act = explore_goal_act,
+		.act = explore_act,
 	},
 	[GUIDE_APPROACH_GOAL] = {
 		.name = "guide/approach-goal",
@@ -371,8 +397,15 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->object_bearing = 0.0f;
 	ctx->turn_dir = 1;
 	ctx->abandons = 0;
+	ctx->los_clear_s = now_s;
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
+	ctx->walk.wall_side = 0;
+	if (p->seek_follow_share > 0.0f &&
+	    fw_rng_range(rng, 0.0f, 1.0f) < p->seek_follow_share) {
+		ctx->walk.wall_side = fw_rng_sign(rng);
+		ctx->follow_end_s = now_s + (double)p->follow_max_s;
+	}
 }
 
 void guide_start_at_object(struct guide_ctx *ctx, double now_s)
@@ -406,6 +439,8 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 	}
 	if (pc->goal.visible)
 		ctx->goal_seen_s = pc->now_s;
+	if (!los_blocked(pc))
+		ctx->los_clear_s = pc->now_s;
 	before = ctx->rec.transition_count;
 	fsm_step(&guide_table, &ctx->rec, ctx, &io);
 	if (ctx->rec.transition_count != before)

@@ -162,6 +162,21 @@ float motion_corridor_correction(const struct fw_params *p,
 	return p->corridor_centre_rad * (l - r) / (l + r);
 }
 
+static int echo_within(float m, float limit_m)
+{
+	return m >= 0.0f && m < limit_m;
+}
+
+int motion_near_wall_side(const struct fw_params *p, const struct percept *pc)
+{
+	int left = echo_within(pc->sonar_left_m, p->push_wall_m);
+	int right = echo_within(pc->sonar_right_m, p->push_wall_m);
+
+	if (left == right)
+		return 0;
+	return left ? 1 : -1;
+}
+
 void motion_turn(int dir, int16_t pwm, struct fw_command *cmd)
 {
 	int16_t v = dir >= 0 ? pwm : (int16_t)-pwm;

@@ -215,8 +215,14 @@ static void push_act(void *c, const struct fsm_io *io)
 		look_for_object(c, io);
 		return;
 	}
-	motion_steer(io->p, pc, pc->object.bearing_rad, io->p->push_pwm, 0,
-		     io->cmd);
+	/* Beside a wall, aim at the object's wall side: the push then has a
+	 * part away from the wall and slides the object off it, where a
+	 * push at its centre would press it on. */
+	motion_steer(io->p, pc,
+		     pc->object.bearing_rad +
+			     (float)motion_near_wall_side(io->p, pc) *
+				     io->p->push_wall_offset_rad,
+		     io->p->push_pwm, 0, io->cmd);
 }
 
 /* ---- Move Around Object: back off, then circle for a random time ---- */

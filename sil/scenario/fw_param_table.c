@@ -44,6 +44,8 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(follow_wall_m, 0),
 	METRES(follow_lost_m, 0),
 	RADIANS(follow_turn_rad),
+	SHARE(seek_follow_share, 0),
+	SECONDS(follow_max_s, 0),
 	SHARE(object_reached_frac, 1),
 	METRES(home_diameter_m, 1),
 	METRES(robot_diameter_m, 1),
@@ -74,7 +76,10 @@ const struct fw_param_desc fw_param_table[] = {
 	SECONDS(trail_repair_s, 0),
 	SECONDS(guide_wait_max_s, 0),
 	ROW(abandon_max, FW_PARAM_UINT8, 0, 255, 0, ""),
+	SECONDS(abandon_wait_s, 0),
 	SWITCH(keep_goal),
+	METRES(push_wall_m, 0),
+	RADIANS(push_wall_offset_rad),
 };
 
 const size_t fw_param_count = sizeof(fw_param_table) /

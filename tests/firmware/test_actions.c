@@ -137,6 +137,38 @@ static void push_drives_into_the_object(void **state)
 	wheels(-350, 350);
 }
 
+/* Beside a wall (one 90-degree sonar within push_wall_m, 0.45 m here),
+ * the pusher aims push_wall_offset_rad (0.3 rad) toward the wall, so its
+ * push has a part away from the wall: 500 PWM/rad x 0.3 = 150. A wall on
+ * both sides (a corridor), or the behaviour off, pushes straight. */
+static void push_aims_at_the_wall_side(void **state)
+{
+	(void)state;
+	r.fw.params.push_wall_m = 0.45f;
+	r.fw.params.push_wall_offset_rad = 0.3f;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	centred_blob(HAL_COLOUR_BLUE, 110);
+	rig_touch_front(&r);
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 30;
+	rig_step(&r, 0.05);
+	wheels_near(590, 290); /* wall right: veer right */
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = HAL_SONAR_NO_ECHO;
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
+	rig_step(&r, 0.05);
+	wheels_near(290, 590);                  /* wall left: veer left */
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 45; /* not within 0.45 m */
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 30;
+	rig_step(&r, 0.05);
+	wheels(440, 440); /* both sides: a corridor */
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = HAL_SONAR_NO_ECHO;
+	r.fw.params.push_wall_m = 0.0f;
+	rig_step(&r, 0.05);
+	wheels(440, 440); /* off */
+}
+
 /* Move Around: backs off for move_around_backoff_s (1 s), then circles
  * with the object move_around_bearing_rad (0.4) off-centre, and turns away
  * while the object is wider than move_around_max_frac (0.7). */
@@ -400,6 +432,7 @@ int main(void)
 		cmocka_unit_test_setup(check_for_goal_turns_left_on_the_spot,
 				       setup),
 		cmocka_unit_test_setup(push_drives_into_the_object, setup),
+		cmocka_unit_test_setup(push_aims_at_the_wall_side, setup),
 		cmocka_unit_test_setup(move_around_backs_off_then_circles,
 				       setup),
 		cmocka_unit_test_setup(move_around_side_is_drawn, setup),

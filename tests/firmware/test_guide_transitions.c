@@ -490,6 +490,32 @@ static void abandons_are_capped(void **state)
 	assert_int_equal(r.fw.guide.abandons, 0);
 }
 
+/* abandon_wait_s (20 s here): a robot in the line of sight is waited for,
+ * standing still; one that passes (10 s, then clear) costs nothing; one
+ * that stays 20 s is abandoned for (row 9), as the thesis does at once. */
+static void a_robot_in_the_line_of_sight_is_waited_for(void **state)
+{
+	(void)state;
+	r.fw.params.abandon_wait_s = 20.0f;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_blocked();
+	rig_run(&r, 10.0);
+	stays(GUIDE_APPROACH_GOAL);
+	assert_int_equal(r.hal.left_pwm, 0);
+	assert_int_equal(r.hal.right_pwm, 0);
+	fake_hal_clear_blobs(&r.hal);
+	see_home_at(5.0f);
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm > 0);
+	see_home_blocked();
+	rig_run(&r, 19.9);
+	stays(GUIDE_APPROACH_GOAL);
+	rig_run(&r, 0.2);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
+}
+
 /* abandon_max = 0 is the thesis's rule: abandon every time. */
 static void abandon_max_zero_always_abandons(void **state)
 {
@@ -596,6 +622,8 @@ int main(void)
 				       setup_on),
 		cmocka_unit_test_setup(guide_wait_restarts_and_can_be_off,
 				       setup_on),
+		cmocka_unit_test_setup(a_robot_in_the_line_of_sight_is_waited_for,
+				       setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 
