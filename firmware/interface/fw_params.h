@@ -54,7 +54,9 @@ struct fw_params {
 	float object_diameter_m;   /* ... and to the object */
 
 	/* OBP (Push Mode) */
-	float push_check_s; /* push this long, then check again */
+	float push_check_s;    /* push this long, then check again */
+	float check_backoff_s; /* a pusher reverses this long before it
+				  looks for the goal; 0 = at the object */
 	float move_around_min_s, move_around_max_s;
 	float move_around_bearing_rad; /* object kept this far off-centre */
 	float move_around_backoff_s;   /* reverse this long first */

@@ -54,6 +54,7 @@ struct fw_params fw_params_default(void)
 	p.object_diameter_m = 0.45f;
 
 	p.push_check_s = 12.0f;
+	p.check_backoff_s = 0.0f;
 	p.move_around_min_s = 3.0f;
 	p.move_around_max_s = 8.0f;
 	p.move_around_bearing_rad = 0.4f;

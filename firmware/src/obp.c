@@ -21,6 +21,10 @@
 #define KEEP_GOAL_EDGE_PX 6
 #define KEEP_GOAL_WINDOW_S 0.5
 
+/* Back at the object after a check from check_backoff_s away: the way
+ * back at push speed, with a margin. */
+#define PUSH_RETURN_SHARE 1.5
+
 static const char *const obp_event_names[] = {
 	[OBP_EV_OBJECT_SEEN] = "object-seen",
 	[OBP_EV_OBJECT_LOST] = "object-lost",
@@ -168,7 +172,8 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 
 	if (io->pc->goal.visible)
 		return OBP_EV_GOAL_VISIBLE;
-	if (in_state(ctx, io) < (double)io->p->scan_duration_s)
+	if (in_state(ctx, io) <
+	    (double)io->p->check_backoff_s + (double)io->p->scan_duration_s)
 		return FSM_NO_EVENT;
 	/* No goal from anywhere near the object for minutes: no trail
 	 * leads here (its last guide joined, or the object was pushed off
@@ -179,9 +184,16 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	return OBP_EV_GOAL_OCCLUDED;
 }
 
+/* Back off first (check_backoff_s), then a full turn: from farther off
+ * the object hides less of the view, so a goal it hides lies nearer the
+ * line through its centre, and pushers from there push together. */
 static void check_act(void *c, const struct fsm_io *io)
 {
-	(void)c;
+	if (in_state(c, io) < (double)io->p->check_backoff_s) {
+		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
+		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
+		return;
+	}
 	motion_turn(1, io->p->turn_pwm, io->cmd);
 }
 
@@ -199,8 +211,11 @@ static uint8_t push_event(const void *c, const struct fsm_io *io)
 	/* Pushing a robot, not the object: step back, rest. */
 	if (resting_on(io->p) && pc->robot_ahead)
 		return OBP_EV_CROWDED;
+	/* After a check from farther off, driving back takes as long. */
 	if (pc->object.visible && !pc->front_contact &&
-	    pc->object.width_frac < io->p->object_reached_frac)
+	    pc->object.width_frac < io->p->object_reached_frac &&
+	    in_state(ctx, io) >=
+		    (double)io->p->check_backoff_s * PUSH_RETURN_SHARE)
 		return OBP_EV_CONTACT_LOST;
 	return in_state(ctx, io) > (double)io->p->push_check_s ?
 		       OBP_EV_TIMEOUT :

@@ -51,6 +51,7 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(robot_diameter_m, 1),
 	METRES(object_diameter_m, 1),
 	SECONDS(push_check_s, 1),
+	SECONDS(check_backoff_s, 0),
 	SECONDS(move_around_min_s, 0),
 	SECONDS(move_around_max_s, 0),
 	RADIANS(move_around_bearing_rad),
