@@ -178,7 +178,7 @@ static int map_buffers(struct kb_v4l2 *cam, const char *device, char *err,
 		cam->buffers[i].length = buf.length;
 		cam->buffers[i].start = mmap(NULL, buf.length,
 					     PROT_READ | PROT_WRITE, MAP_SHARED,
-					     cam->fd, buf.m.offset);
+					     cam->fd, (off_t)buf.m.offset);
 		if (cam->buffers[i].start == MAP_FAILED)
 			goto fail;
 		cam->buffer_count = i + 1;

@@ -46,7 +46,7 @@ static double now_s(void)
 	struct timespec t;
 
 	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + t.tv_nsec * 1e-9;
+	return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
 }
 
 static struct scene_box wall(double x0, double y0, double x1, double y1)
@@ -133,13 +133,13 @@ static int run(size_t n, struct bench_result *out)
 			return -1;
 		}
 		camera_rig_stats(rig, &st);
-		tri += (double)st.triangles / n;
-		cand += (double)st.candidates / n;
+		tri += (double)st.triangles / (double)n;
+		cand += (double)st.candidates / (double)n;
 	}
 	t1 = now_s();
-	out->us_per_camera = (t1 - t0) * 1e6 / ((double)frames * n);
-	out->triangles = tri / frames;
-	out->candidates = cand / frames;
+	out->us_per_camera = (t1 - t0) * 1e6 / ((double)frames * (double)n);
+	out->triangles = tri / (double)frames;
+	out->candidates = cand / (double)frames;
 	camera_rig_destroy(rig);
 	free(robots);
 	free(lines);
@@ -196,10 +196,10 @@ static int run_thesis(const char *name, struct bench_result *out)
 		}
 		busy += now_s() - t0;
 		camera_rig_stats(rig, &st);
-		tri += (double)st.triangles / n;
-		cand += (double)st.candidates / n;
+		tri += (double)st.triangles / (double)n;
+		cand += (double)st.candidates / (double)n;
 	}
-	out->us_per_camera = busy * 1e6 / ((double)THESIS_FRAMES * n);
+	out->us_per_camera = busy * 1e6 / ((double)THESIS_FRAMES * (double)n);
 	out->triangles = tri / THESIS_FRAMES;
 	out->candidates = cand / THESIS_FRAMES;
 	printf("%-8s %5zu robots %12.2f %10.1f %11.1f   %5.1f%% of a core "
@@ -237,7 +237,7 @@ int main(void)
 		if (run(sizes[k], &r[k]) != 0)
 			return 1;
 		printf("%8zu %9.1f %12.2f %10.1f %11.1f %10.2f\n", sizes[k],
-		       sqrt(sizes[k] / DENSITY), r[k].us_per_camera,
+		       sqrt((double)sizes[k] / DENSITY), r[k].us_per_camera,
 		       r[k].triangles, r[k].candidates,
 		       r[k].us_per_camera / r[0].us_per_camera);
 		fflush(stdout);

@@ -88,7 +88,7 @@ static int make_lut(struct report_animation *a)
 {
 	int n = 1 << LUT_BITS, r, g, b;
 
-	a->lut = malloc((size_t)n * n * n);
+	a->lut = malloc((size_t)n * (size_t)n * (size_t)n);
 	if (!a->lut)
 		return -1;
 	for (r = 0; r < n; r++)
@@ -201,7 +201,8 @@ static int put_frame(struct report_animation *a, const struct raster *r,
 		    GIF_ERROR)
 		return fail_gif(a, a->gif->Error, err, len);
 	for (j = 0; j < a->height; j++) {
-		const uint8_t *row = r->pixels + (size_t)j * a->width * 3;
+		const uint8_t *row = r->pixels +
+				     (size_t)j * (size_t)a->width * 3;
 
 		for (i = 0; i < a->width; i++)
 			a->line[i] =

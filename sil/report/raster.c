@@ -105,7 +105,8 @@ int raster_finish(struct raster *r)
 
 struct rgb raster_get(const struct raster *r, int i, int j)
 {
-	const uint8_t *p = r->pixels + 3 * ((size_t)j * r->width + i);
+	const uint8_t *p = r->pixels +
+			   3 * ((size_t)j * (size_t)r->width + (size_t)i);
 	struct rgb c = { p[0], p[1], p[2] };
 
 	return c;

@@ -48,7 +48,10 @@ struct world_sensing {
 
 int world_thread_begin(void)
 {
-	return dAllocateODEDataForThread(dAllocateMaskAll) ? 0 : -1;
+	/* ODE's mask is an enum constant (~0, an int); the call takes unsigned. */
+	const unsigned int all_data = (unsigned int)dAllocateMaskAll;
+
+	return dAllocateODEDataForThread(all_data) ? 0 : -1;
 }
 
 void world_thread_end(void)

@@ -324,7 +324,7 @@ struct world *world_create(const struct scenario *sc, char *err, size_t len)
 		free(w);
 		return NULL;
 	}
-	if (!dAllocateODEDataForThread(dAllocateMaskAll)) {
+	if (!dAllocateODEDataForThread((unsigned int)dAllocateMaskAll)) {
 		set_err(err, len, "ODE cannot allocate its thread data");
 		goto fail;
 	}

@@ -191,7 +191,7 @@ static void wall_ahead_turns_toward_room(void **state)
 	for (i = 0; i < sizeof(sides) / sizeof(sides[0]); i++) {
 		for (n = 0; n < 8; n++) {
 			setup(NULL);
-			fw_rng_seed(&rng, (uint32_t)(n + 100 * i));
+			fw_rng_seed(&rng, (uint32_t)((size_t)n + 100 * i));
 			p.walk_room_bias = 1.0f;
 			sonar[HAL_SONAR_FRONT] = 20;
 			sonar[HAL_SONAR_LEFT_90] = sides[i][0];

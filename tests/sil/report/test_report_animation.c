@@ -86,7 +86,7 @@ static void test_frames(void **state)
 	/* Frames differ: the robot moved and the clock went on. */
 	assert_true(memcmp(gif->SavedImages[0].RasterBits,
 			   gif->SavedImages[1].RasterBits,
-			   (size_t)gif->SWidth * gif->SHeight) != 0);
+			   (size_t)gif->SWidth * (size_t)gif->SHeight) != 0);
 	DGifCloseFile(gif, &code);
 }
 

@@ -94,10 +94,10 @@ static void test_identical_bit_for_bit(void **state)
 			uint16_t ia[HAL_IR_COUNT], ib[HAL_IR_COUNT];
 			int16_t sa[HAL_SONAR_COUNT], sb[HAL_SONAR_COUNT];
 
-			world_read_ir(a, s % ROBOTS, &na, ia);
-			world_read_ir(b, s % ROBOTS, &nb, ib);
-			world_read_sonar(a, s % ROBOTS, &na, sa);
-			world_read_sonar(b, s % ROBOTS, &nb, sb);
+			world_read_ir(a, (size_t)(s % ROBOTS), &na, ia);
+			world_read_ir(b, (size_t)(s % ROBOTS), &nb, ib);
+			world_read_sonar(a, (size_t)(s % ROBOTS), &na, sa);
+			world_read_sonar(b, (size_t)(s % ROBOTS), &nb, sb);
 			assert_memory_equal(ia, ib, sizeof(ia));
 			assert_memory_equal(sa, sb, sizeof(sa));
 		}
