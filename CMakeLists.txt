@@ -16,6 +16,13 @@ endif()
 
 add_compile_options(-Wall -Wextra -Werror -Wshadow -Wmissing-prototypes
                     -Wstrict-prototypes)
+# -Wconversion everywhere: every implicit conversion that may change a value
+# (double to float, to a narrower or an unsigned integer) is written out as a
+# cast. GCC before 4.3 (K-Team's 4.1) gives the flag another meaning: a
+# warning for every argument a prototype converts.
+if(NOT (CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_C_COMPILER_VERSION VERSION_LESS 4.3))
+  add_compile_options(-Wconversion)
+endif()
 if(KHEPERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)

@@ -14,4 +14,4 @@ target_link_libraries(firmware PRIVATE m)
 khepera_c99(firmware)
 # Every implicit float-to-double promotion is a double-precision library
 # call on the robot's soft-float ARM: the firmware writes each one out.
-target_compile_options(firmware PRIVATE -Wconversion -Wdouble-promotion)
+target_compile_options(firmware PRIVATE -Wdouble-promotion)

@@ -29,6 +29,9 @@ add_library(sil_lcm_types STATIC ${LCM_GEN_SOURCES})
 target_include_directories(sil_lcm_types PUBLIC ${LCM_GEN_DIR})
 target_link_libraries(sil_lcm_types PUBLIC PkgConfig::LCM)
 khepera_c11(sil_lcm_types)
+# lcm-gen's C mixes int and size_t freely; it is generated, not ours to
+# fix, so only it builds without -Wconversion.
+target_compile_options(sil_lcm_types PRIVATE -Wno-conversion)
 # LCM's coretypes copy a zero-length array as memcpy(NULL, src, 0) (a frame
 # without an image has rgb_len 0): harmless, but UBSan's nonnull check
 # aborts on it. Only the generated code is exempt, only from that check.
