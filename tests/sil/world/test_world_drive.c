@@ -12,43 +12,6 @@
 #include "world/world.h"
 #include "world_test_scenario.h"
 
-#define DT 0.01
-
-struct fixture {
-	struct scenario *sc;
-	struct world *w;
-};
-
-static int setup(void **state)
-{
-	static struct fixture f;
-
-	f.sc = wts_new(10.0, 10.0, 1);
-	f.sc->robots.poses[0].x = 2.0;
-	f.sc->robots.poses[0].y = 5.0;
-	f.sc->robots.poses[0].yaw = 0.0;
-	f.w = wts_make_world(f.sc);
-	*state = &f;
-	return 0;
-}
-
-static int teardown(void **state)
-{
-	struct fixture *f = *state;
-
-	world_destroy(f->w);
-	wts_free(f->sc);
-	return 0;
-}
-
-static void run(struct world *w, double seconds)
-{
-	int steps = (int)lround(seconds / DT), i;
-
-	for (i = 0; i < steps; i++)
-		world_step(w, DT);
-}
-
 /* Forward speed at a fixed PWM once the robot is up to speed. */
 static double measured_speed(struct world *w, int16_t pwm)
 {
@@ -56,9 +19,9 @@ static double measured_speed(struct world *w, int16_t pwm)
 
 	world_place_robot(w, 0, (struct world_pose){ 2.0, 5.0, 0.0 });
 	world_set_wheels(w, 0, pwm, pwm);
-	run(w, 0.5);
+	wts_run(w, 0.5);
 	a = world_robot_pose(w, 0);
-	run(w, 2.0);
+	wts_run(w, 2.0);
 	b = world_robot_pose(w, 0);
 	assert_true(fabs(b.y - a.y) < 1e-3); /* straight */
 	assert_true(fabs(b.yaw) < 1e-3);
@@ -67,7 +30,7 @@ static double measured_speed(struct world *w, int16_t pwm)
 
 static void test_speed_linear_in_pwm(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	double v440 = measured_speed(f->w, 440);
 	double v1000 = measured_speed(f->w, 1000);
 	double v200 = measured_speed(f->w, 200);
@@ -83,12 +46,12 @@ static void test_speed_linear_in_pwm(void **state)
 
 static void test_stopped_robot_stays(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	struct world_pose p;
 
 	world_place_robot(f->w, 0, (struct world_pose){ 3.0, 4.0, 1.0 });
 	world_set_wheels(f->w, 0, 0, 0);
-	run(f->w, 1.0);
+	wts_run(f->w, 1.0);
 	p = world_robot_pose(f->w, 0);
 	assert_true(fabs(p.x - 3.0) < 1e-9);
 	assert_true(fabs(p.y - 4.0) < 1e-9);
@@ -106,7 +69,7 @@ static double wrap(double a)
 
 static void test_turn_in_place(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	/* wheels at +-0.15 m/s, 0.0889 m apart */
 	double expected = 2.0 * 0.15 / WORLD_KHEPERA_AXLE_M;
 	struct world_pose start, p, last;
@@ -115,11 +78,11 @@ static void test_turn_in_place(void **state)
 
 	world_place_robot(f->w, 0, (struct world_pose){ 5.0, 5.0, 0.0 });
 	world_set_wheels(f->w, 0, -500, 500);
-	run(f->w, 0.5);
+	wts_run(f->w, 0.5);
 	start = world_robot_pose(f->w, 0);
 	last = start;
 	for (i = 0; i < 200; i++) {
-		world_step(f->w, DT);
+		world_step(f->w, WTS_DT);
 		p = world_robot_pose(f->w, 0);
 		turned += wrap(p.yaw - last.yaw);
 		last = p;
@@ -130,11 +93,11 @@ static void test_turn_in_place(void **state)
 
 	/* the other way round */
 	world_set_wheels(f->w, 0, 500, -500);
-	run(f->w, 0.5);
+	wts_run(f->w, 0.5);
 	last = world_robot_pose(f->w, 0);
 	turned = 0.0;
 	for (i = 0; i < 100; i++) {
-		world_step(f->w, DT);
+		world_step(f->w, WTS_DT);
 		p = world_robot_pose(f->w, 0);
 		turned += wrap(p.yaw - last.yaw);
 		last = p;
@@ -145,16 +108,16 @@ static void test_turn_in_place(void **state)
 /* A differential command curves: radius v / omega. */
 static void test_arc(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	double v = 0.5 * (0.09 + 0.15),
 	       omega = (0.15 - 0.09) / WORLD_KHEPERA_AXLE_M;
 	struct world_pose a, b;
 
 	world_place_robot(f->w, 0, (struct world_pose){ 5.0, 5.0, 0.0 });
 	world_set_wheels(f->w, 0, 300, 500);
-	run(f->w, 0.5);
+	wts_run(f->w, 0.5);
 	a = world_robot_pose(f->w, 0);
-	run(f->w, 1.0);
+	wts_run(f->w, 1.0);
 	b = world_robot_pose(f->w, 0);
 	/* chord of an arc of radius v/omega swept through omega * 1 s */
 	assert_true(fabs(hypot(b.x - a.x, b.y - a.y) -
@@ -164,13 +127,13 @@ static void test_arc(void **state)
 
 static void test_wall_stops_robot(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	struct world_pose p;
 
 	/* the east boundary wall's inner face is at x = 10 */
 	world_place_robot(f->w, 0, (struct world_pose){ 9.5, 5.0, 0.0 });
 	world_set_wheels(f->w, 0, 1000, 1000);
-	run(f->w, 4.0);
+	wts_run(f->w, 4.0);
 	p = world_robot_pose(f->w, 0);
 	assert_true(p.x < 10.0 - KHEPERA_RADIUS_M + 0.003);
 	assert_true(p.x > 10.0 - KHEPERA_RADIUS_M - 0.003);
@@ -189,7 +152,7 @@ static void test_interior_wall_stops_robot(void **state)
 	sc->robots.poses[0].y = 3.0;
 	w = wts_make_world(sc);
 	world_set_wheels(w, 0, 600, 600);
-	run(w, 8.0);
+	wts_run(w, 8.0);
 	p = world_robot_pose(w, 0);
 	assert_true(fabs(p.x - (2.975 - KHEPERA_RADIUS_M)) < 0.003);
 	world_destroy(w);
@@ -198,7 +161,7 @@ static void test_interior_wall_stops_robot(void **state)
 
 static void test_out_of_range_robot_ignored(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	struct world_pose p = world_robot_pose(f->w, 7);
 
 	world_set_wheels(f->w, 7, 1000, 1000);
@@ -210,18 +173,24 @@ static void test_out_of_range_robot_ignored(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test_setup_teardown(test_speed_linear_in_pwm, setup,
-						teardown),
-		cmocka_unit_test_setup_teardown(test_stopped_robot_stays, setup,
-						teardown),
-		cmocka_unit_test_setup_teardown(test_turn_in_place, setup,
-						teardown),
-		cmocka_unit_test_setup_teardown(test_arc, setup, teardown),
-		cmocka_unit_test_setup_teardown(test_wall_stops_robot, setup,
-						teardown),
+		cmocka_unit_test_setup_teardown(test_speed_linear_in_pwm,
+						wts_setup_one_robot,
+						wts_teardown),
+		cmocka_unit_test_setup_teardown(test_stopped_robot_stays,
+						wts_setup_one_robot,
+						wts_teardown),
+		cmocka_unit_test_setup_teardown(test_turn_in_place,
+						wts_setup_one_robot,
+						wts_teardown),
+		cmocka_unit_test_setup_teardown(test_arc, wts_setup_one_robot,
+						wts_teardown),
+		cmocka_unit_test_setup_teardown(test_wall_stops_robot,
+						wts_setup_one_robot,
+						wts_teardown),
 		cmocka_unit_test(test_interior_wall_stops_robot),
 		cmocka_unit_test_setup_teardown(test_out_of_range_robot_ignored,
-						setup, teardown),
+						wts_setup_one_robot,
+						wts_teardown),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -13,61 +13,24 @@
 #include "world/world.h"
 #include "world_test_scenario.h"
 
-#define DT 0.01
-
-struct fixture {
-	struct scenario *sc;
-	struct world *w;
-};
-
-static int setup(void **state)
-{
-	static struct fixture f;
-
-	f.sc = wts_new(10.0, 10.0, 1);
-	f.sc->robots.poses[0].x = 2.0;
-	f.sc->robots.poses[0].y = 5.0;
-	f.sc->robots.poses[0].yaw = 0.0;
-	f.w = wts_make_world(f.sc);
-	*state = &f;
-	return 0;
-}
-
-static int teardown(void **state)
-{
-	struct fixture *f = *state;
-
-	world_destroy(f->w);
-	wts_free(f->sc);
-	return 0;
-}
-
-static void run(struct world *w, double seconds)
-{
-	int steps = (int)lround(seconds / DT), i;
-
-	for (i = 0; i < steps; i++)
-		world_step(w, DT);
-}
-
 static void test_dead_robot_does_not_move(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	struct world_pose a, b;
 
 	world_set_wheels(f->w, 0, 800, 800);
-	run(f->w, 1.0);
+	wts_run(f->w, 1.0);
 	a = world_robot_pose(f->w, 0);
 	assert_true(a.x > 2.1); /* it was driving: 0.24 m/s */
 	assert_int_equal(world_robot_dead(f->w, 0), 0);
 
 	world_kill_robot(f->w, 0);
 	assert_int_equal(world_robot_dead(f->w, 0), 1);
-	run(f->w, 0.5); /* it brakes within its traction */
+	wts_run(f->w, 0.5); /* it brakes within its traction */
 	a = world_robot_pose(f->w, 0);
 	world_set_wheels(f->w, 0, HAL_WHEEL_PWM_MAX, -HAL_WHEEL_PWM_MAX);
 	world_set_wheel_factors(f->w, 0, 2.0, 2.0);
-	run(f->w, 3.0);
+	wts_run(f->w, 3.0);
 	b = world_robot_pose(f->w, 0);
 	assert_true(fabs(b.x - a.x) < 1e-6);
 	assert_true(fabs(b.y - a.y) < 1e-6);
@@ -76,7 +39,7 @@ static void test_dead_robot_does_not_move(void **state)
 
 static void test_dead_robot_keeps_its_shell(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	const struct scene *sc;
 
 	world_set_shell(f->w, 0, HAL_SHELL_ORANGE);
@@ -91,25 +54,25 @@ static void test_dead_robot_keeps_its_shell(void **state)
  * at (v_r - v_l) / axle. */
 static void test_slipping_wheel_turns_the_robot(void **state)
 {
-	struct fixture *f = *state;
+	struct wts_fixture *f = *state;
 	struct world_pose a, b;
 	double v = 500.0 * WORLD_KHEPERA_TOP_SPEED_MPS / HAL_WHEEL_PWM_MAX;
 	double rate = (v - 0.5 * v) / WORLD_KHEPERA_AXLE_M; /* 0.84 rad/s */
 
 	world_set_wheel_factors(f->w, 0, 0.5, 1.0);
 	world_set_wheels(f->w, 0, 500, 500);
-	run(f->w, 0.5);
+	wts_run(f->w, 0.5);
 	a = world_robot_pose(f->w, 0);
-	run(f->w, 1.0);
+	wts_run(f->w, 1.0);
 	b = world_robot_pose(f->w, 0);
 	assert_true(b.yaw - a.yaw > 0.9 * rate);
 	assert_true(b.yaw - a.yaw < 1.1 * rate);
 
 	/* Sound again: straight on. */
 	world_set_wheel_factors(f->w, 0, 1.0, 1.0);
-	run(f->w, 0.5);
+	wts_run(f->w, 0.5);
 	a = world_robot_pose(f->w, 0);
-	run(f->w, 1.0);
+	wts_run(f->w, 1.0);
 	b = world_robot_pose(f->w, 0);
 	assert_true(fabs(b.yaw - a.yaw) < 1e-3);
 }
@@ -118,11 +81,14 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(test_dead_robot_does_not_move,
-						setup, teardown),
+						wts_setup_one_robot,
+						wts_teardown),
 		cmocka_unit_test_setup_teardown(test_dead_robot_keeps_its_shell,
-						setup, teardown),
+						wts_setup_one_robot,
+						wts_teardown),
 		cmocka_unit_test_setup_teardown(
-			test_slipping_wheel_turns_the_robot, setup, teardown),
+			test_slipping_wheel_turns_the_robot,
+			wts_setup_one_robot, wts_teardown),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

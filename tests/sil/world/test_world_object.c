@@ -13,16 +13,7 @@
 #include "world/world.h"
 #include "world_test_scenario.h"
 
-#define DT 0.01
 #define OBJ_R 0.225
-
-static void run(struct world *w, double seconds)
-{
-	int steps = (int)lround(seconds / DT), i;
-
-	for (i = 0; i < steps; i++)
-		world_step(w, DT);
-}
 
 static void test_still_when_untouched(void **state)
 {
@@ -36,7 +27,7 @@ static void test_still_when_untouched(void **state)
 	sc->robots.poses[0] = (struct scenario_pose){ 1.0, 1.0, 0.0, { 0, 0 } };
 	w = wts_make_world(sc);
 	world_set_wheels(w, 0, 400, 380); /* a robot busy elsewhere */
-	run(w, 5.0);
+	wts_run(w, 5.0);
 	p = world_object_pose(w);
 	assert_true(p.x == 3.0 && p.y == 3.0 && p.yaw == 0.0);
 	world_destroy(w);
@@ -71,7 +62,7 @@ static double push(size_t n, double mass, int16_t pwm, double seconds)
 	w = wts_make_world(sc);
 	for (i = 0; i < n; i++)
 		world_set_wheels(w, i, pwm, pwm);
-	run(w, seconds);
+	wts_run(w, seconds);
 	moved = world_object_pose(w).x - 2.0;
 	assert_true(fabs(world_object_pose(w).y - 2.0) < 0.05);
 	world_destroy(w);
@@ -161,12 +152,12 @@ static void test_pushed_into_home(void **state)
 	for (i = 0; i < 3; i++)
 		world_set_wheels(w, i, 440, 440);
 	while (!world_object_at_home(w) && steps < 1000) {
-		world_step(w, DT);
+		world_step(w, WTS_DT);
 		steps++;
 	}
 	assert_true(world_object_at_home(w));
 	assert_true(steps > 100); /* 0.2 m at no more than 0.132 m/s */
-	run(w, 2.0);
+	wts_run(w, 2.0);
 	x = world_object_pose(w).x;
 	assert_true(world_object_at_home(w));
 	assert_true(x < sc->home.x - OBJ_R - 0.25 + 0.002);

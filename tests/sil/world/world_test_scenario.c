@@ -1,6 +1,7 @@
 /*
  * world_test_scenario.c - see world_test_scenario.h.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -68,4 +69,34 @@ struct world *wts_make_world(const struct scenario *sc)
 	if (!w)
 		fail_msg("world_create: %s", err);
 	return w;
+}
+
+void wts_run(struct world *w, double seconds)
+{
+	int steps = (int)lround(seconds / WTS_DT), i;
+
+	for (i = 0; i < steps; i++)
+		world_step(w, WTS_DT);
+}
+
+int wts_setup_one_robot(void **state)
+{
+	static struct wts_fixture f;
+
+	f.sc = wts_new(10.0, 10.0, 1);
+	f.sc->robots.poses[0].x = 2.0;
+	f.sc->robots.poses[0].y = 5.0;
+	f.sc->robots.poses[0].yaw = 0.0;
+	f.w = wts_make_world(f.sc);
+	*state = &f;
+	return 0;
+}
+
+int wts_teardown(void **state)
+{
+	struct wts_fixture *f = *state;
+
+	world_destroy(f->w);
+	wts_free(f->sc);
+	return 0;
 }

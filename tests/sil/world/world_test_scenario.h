@@ -1,7 +1,7 @@
 /*
  * world_test_scenario.h - scenarios built in code for the world's tests:
  * scenario_new()'s defaults with the sizes and poses the tests need, no
- * YAML file.
+ * YAML file; the one-robot fixture and the stepping the tests share.
  */
 #ifndef WORLD_TEST_SCENARIO_H
 #define WORLD_TEST_SCENARIO_H
@@ -31,5 +31,24 @@ void wts_free(struct scenario *sc);
  * and sc, which must outlive the world.
  */
 struct world *wts_make_world(const struct scenario *sc);
+
+/* The tests' physics step: the simulator's default, 10 ms. */
+#define WTS_DT 0.01
+
+/* Advance w by seconds of simulated time, rounded to whole WTS_DT steps. */
+void wts_run(struct world *w, double seconds);
+
+/*
+ * A CMocka fixture: one robot at (2, 5) facing +x in an open 10 m x 10 m
+ * arena (wts_new()), its world made. wts_setup_one_robot() points *state
+ * at it; wts_teardown() frees both.
+ */
+struct wts_fixture {
+	struct scenario *sc;
+	struct world *w;
+};
+
+int wts_setup_one_robot(void **state);
+int wts_teardown(void **state);
 
 #endif /* WORLD_TEST_SCENARIO_H */
