@@ -63,6 +63,9 @@ struct fw_params {
 	float move_around_max_frac;    /* turn away when the object is wider */
 	float approach_timeout_s;      /* give up an approach after this */
 	float target_lost_s;    /* a target out of view this long is lost */
+	float search_turn_s;    /* a pusher that lost the object first turns
+				   toward where it was this long; 0 = walks
+				   at once */
 	float search_timeout_s; /* a pusher that finds nothing this long
 				     turns explorer (Guide Mode); 0 = never */
 

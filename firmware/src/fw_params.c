@@ -63,6 +63,7 @@ struct fw_params fw_params_default(void)
 	p.approach_timeout_s = 40.0f;
 	p.target_lost_s = 2.0f;
 	p.search_timeout_s = 180.0f;
+	p.search_turn_s = 0.0f;
 
 	p.guide_spacing_home_m = 5.0f;
 	p.guide_spacing_m = 3.5f;

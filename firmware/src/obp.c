@@ -100,6 +100,12 @@ static void search_act(void *c, const struct fsm_io *io)
 {
 	struct obp_ctx *ctx = c;
 
+	/* Lost a moment ago (circling, avoiding a robot), the object is
+	 * most likely just out of the view: look there before walking off. */
+	if (in_state(ctx, io) < (double)io->p->search_turn_s) {
+		look_for_object(ctx, io);
+		return;
+	}
 	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
 }
 

@@ -60,6 +60,7 @@ const struct fw_param_desc fw_param_table[] = {
 	SECONDS(approach_timeout_s, 1),
 	SECONDS(target_lost_s, 1),
 	SECONDS(search_timeout_s, 0),
+	SECONDS(search_turn_s, 0),
 	METRES(guide_spacing_home_m, 1),
 	METRES(guide_spacing_m, 1),
 	METRES(guide_join_m, 0),

@@ -54,6 +54,20 @@ static void search_walks_straight_at_cruise(void **state)
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
 }
 
+/* With search_turn_s (2 s), a pusher that lost the object turns toward
+ * where it last saw it (right, here) for 2 s, then walks. */
+static void search_looks_where_the_object_was_first(void **state)
+{
+	(void)state;
+	r.fw.params.search_turn_s = 2.0f;
+	rig_put_obp(&r, OBP_SEARCH_OBJECT);
+	r.fw.obp.object_bearing = -0.3f; /* last seen on the right */
+	rig_at(&r, r.hal.time_s + 1.95);
+	wheels(350, -350);
+	rig_at(&r, r.hal.time_s + 0.1);
+	wheels(440, 440);
+}
+
 /* Full speed while the object is small, slower as it fills the view
  * (1.2 - share of the view, times cruise), a third of cruise at most. */
 static void approach_slows_down_near_the_object(void **state)
@@ -117,6 +131,18 @@ static void check_for_goal_turns_left_on_the_spot(void **state)
 	(void)state;
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	rig_step(&r, 0.05);
+	wheels(-350, 350);
+}
+
+/* With check_backoff_s (1 s), it reverses at cruise (440) first. */
+static void check_for_goal_backs_off_first(void **state)
+{
+	(void)state;
+	r.fw.params.check_backoff_s = 1.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	rig_at(&r, 0.95);
+	wheels(-440, -440);
+	rig_at(&r, 1.0);
 	wheels(-350, 350);
 }
 
@@ -423,6 +449,8 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup(search_walks_straight_at_cruise, setup),
+		cmocka_unit_test_setup(search_looks_where_the_object_was_first,
+				       setup),
 		cmocka_unit_test_setup(approach_slows_down_near_the_object,
 				       setup),
 		cmocka_unit_test_setup(
@@ -431,6 +459,7 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(check_for_goal_turns_left_on_the_spot,
 				       setup),
+		cmocka_unit_test_setup(check_for_goal_backs_off_first, setup),
 		cmocka_unit_test_setup(push_drives_into_the_object, setup),
 		cmocka_unit_test_setup(push_aims_at_the_wall_side, setup),
 		cmocka_unit_test_setup(move_around_backs_off_then_circles,

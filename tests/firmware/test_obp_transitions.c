@@ -109,6 +109,26 @@ static void check_finds_goal_occluded(void **state)
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 }
 
+/* check_backoff_s (2 s here): the check starts with 2 s of reversing, so
+ * the goal counts as occluded only after 2 s + a full turn; a goal seen
+ * while reversing counts at once (row 5). */
+static void check_from_a_step_back(void **state)
+{
+	(void)state;
+	r.fw.params.check_backoff_s = 2.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	rig_at(&r, 2.0 + (double)r.fw.params.scan_duration_s - 0.01);
+	stays(OBP_CHECK_FOR_GOAL);
+	rig_at(&r, 2.0 + (double)r.fw.params.scan_duration_s);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	rig_step(&r, 0.05);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.3f, 0.5f, 2.0f);
+	rig_step(&r, 0.05);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+}
+
 /* Fig. 2.3: Check for Goal --goal seen--> Move Around Object (row 5): a
  * pusher that can see the goal is on the wrong side. */
 static void check_sees_home(void **state)
@@ -176,6 +196,21 @@ static void push_loses_contact(void **state)
 	rig_put_obp(&r, OBP_PUSH_OBJECT);
 	see_object_far();
 	rig_step(&r, 0.05);
+	expect(OBP_PUSH_OBJECT, OBP_EV_CONTACT_LOST, OBP_APPROACH_OBJECT);
+}
+
+/* After a check from check_backoff_s (2 s) away, the pusher has 1.5 x 2
+ * = 3 s to drive back before an object not yet touched counts as contact
+ * lost (row 9). */
+static void push_drives_back_after_a_step_back(void **state)
+{
+	(void)state;
+	r.fw.params.check_backoff_s = 2.0f;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	see_object_far();
+	rig_at(&r, 2.95);
+	stays(OBP_PUSH_OBJECT);
+	rig_at(&r, 3.0);
 	expect(OBP_PUSH_OBJECT, OBP_EV_CONTACT_LOST, OBP_APPROACH_OBJECT);
 }
 
@@ -503,12 +538,15 @@ int main(void)
 		cmocka_unit_test_setup(approach_reaches_object, setup),
 		cmocka_unit_test_setup(approach_times_out, setup),
 		cmocka_unit_test_setup(check_finds_goal_occluded, setup),
+		cmocka_unit_test_setup(check_from_a_step_back, setup),
 		cmocka_unit_test_setup(check_sees_home, setup),
 		cmocka_unit_test_setup(check_sees_guide, setup),
 		cmocka_unit_test_setup(push_sees_guide_beside_object, setup),
 		cmocka_unit_test_setup(push_checks_again_after_a_while, setup),
 		cmocka_unit_test_setup(push_loses_object, setup),
 		cmocka_unit_test_setup(push_loses_contact, setup),
+		cmocka_unit_test_setup(push_drives_back_after_a_step_back,
+				       setup),
 		cmocka_unit_test_setup(push_keeps_contact, setup),
 		cmocka_unit_test_setup(move_around_ends, setup),
 		cmocka_unit_test_setup(move_around_time_is_drawn_in_range,
