@@ -60,6 +60,9 @@ struct fw_params {
 	float move_around_min_s, move_around_max_s;
 	float move_around_bearing_rad; /* object kept this far off-centre */
 	float move_around_backoff_s;   /* reverse this long first */
+	uint8_t circle_to_goal;        /* 1: circle the object the way that puts
+				   the goal seen last behind it (ours);
+				   0: a random way (Chen et al.) */
 	float move_around_max_frac;    /* turn away when the object is wider */
 	float approach_timeout_s;      /* give up an approach after this */
 	float target_lost_s;    /* a target out of view this long is lost */

@@ -51,6 +51,8 @@ struct obp_ctx {
 	double repair_after_s;   /* no goal this long: the trail is lost */
 	float object_bearing;    /* where it was then */
 	int8_t circle_dir;       /* +1 keep the object on the left, -1 right */
+	int8_t goal_side; /* the goal last seen left (+1) or right (-1) of the
+			     object, 0 not yet */
 };
 
 enum obp_outcome {

@@ -59,6 +59,7 @@ struct fw_params fw_params_default(void)
 	p.move_around_max_s = 8.0f;
 	p.move_around_bearing_rad = 0.4f;
 	p.move_around_backoff_s = 1.0f;
+	p.circle_to_goal = 0;
 	p.move_around_max_frac = 0.7f;
 	p.approach_timeout_s = 40.0f;
 	p.target_lost_s = 2.0f;

@@ -6,6 +6,8 @@
  * wheels. Each state is one row of obp_states: its name, what it does on
  * entry, which event it picks and how it drives.
  */
+#include <math.h>
+
 #include "obp.h"
 
 /* Approach speed: cruise scaled by 1.2 - the object's share of the view,
@@ -24,6 +26,8 @@
 /* Back at the object after a check from check_backoff_s away: the way
  * back at push speed, with a margin. */
 #define PUSH_RETURN_SHARE 1.5
+
+#define FW_TWO_PI 6.283185307179586
 
 static const char *const obp_event_names[] = {
 	[OBP_EV_OBJECT_SEEN] = "object-seen",
@@ -255,6 +259,8 @@ static void move_around_entry(void *c, const struct fsm_io *io)
 	ctx->state_limit_s = fw_rng_range(io->rng, io->p->move_around_min_s,
 					  io->p->move_around_max_s);
 	ctx->circle_dir = fw_rng_sign(io->rng);
+	if (io->p->circle_to_goal && ctx->goal_side != 0)
+		ctx->circle_dir = ctx->goal_side;
 }
 
 static uint8_t move_around_event(const void *c, const struct fsm_io *io)
@@ -396,6 +402,39 @@ const struct fsm_table obp_table = {
 	OBP_STATE_COUNT, obp_event_names, OBP_EVENT_COUNT,
 };
 
+/*
+ * Which side of the object the goal in view lies, seen from the robot:
+ * +1 left, -1 right, 0 unknown. Circling that way (keeping the object on
+ * the left for +1) carries the robot toward the side opposite the goal.
+ * During the check turn the object is out of view: its direction is where
+ * the robot faced when the turn began, so the turn so far is added.
+ */
+static int8_t goal_side_of_object(const struct obp_ctx *ctx,
+				  const struct fw_params *p,
+				  const struct percept *pc)
+{
+	double a;
+
+	if (ctx->rec.state == OBP_CHECK_FOR_GOAL) {
+		double turned = fsm_time_in_state(&ctx->rec, pc->now_s) -
+				(double)p->check_backoff_s;
+
+		if (turned < 0.0)
+			turned = 0.0;
+		a = FW_TWO_PI * turned / (double)p->scan_duration_s +
+		    (double)pc->goal.bearing_rad;
+	} else if (pc->object.visible) {
+		a = (double)pc->goal.bearing_rad -
+		    (double)pc->object.bearing_rad;
+	} else {
+		return 0;
+	}
+	a = fmod(a, FW_TWO_PI);
+	if (a < 0.0)
+		a += FW_TWO_PI;
+	return a < 0.5 * FW_TWO_PI ? 1 : -1;
+}
+
 /* The goal in view right beside (or over) the object's span. */
 static int goal_by_object(const struct percept *pc)
 {
@@ -422,6 +461,7 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 			0.0;
 	ctx->object_bearing = 0.0f;
 	ctx->circle_dir = 1;
+	ctx->goal_side = 0;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 
@@ -437,6 +477,7 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 	}
 	if (pc->goal.visible) {
 		ctx->goal_seen_s = pc->now_s;
+		ctx->goal_side = goal_side_of_object(ctx, p, pc);
 		if (goal_by_object(pc))
 			ctx->goal_by_object_s = pc->now_s;
 	}

@@ -56,6 +56,7 @@ const struct fw_param_desc fw_param_table[] = {
 	SECONDS(move_around_max_s, 0),
 	RADIANS(move_around_bearing_rad),
 	SECONDS(move_around_backoff_s, 0),
+	SWITCH(circle_to_goal),
 	SHARE(move_around_max_frac, 1),
 	SECONDS(approach_timeout_s, 1),
 	SECONDS(target_lost_s, 1),

@@ -257,6 +257,51 @@ static void move_around_side_is_drawn(void **state)
 	assert_true(left > 0 && right > 0);
 }
 
+/* circle_to_goal: the side follows where the goal was seen. Pushing
+ * (object dead ahead, px 44-83), Home at px 10-16, to the left: circle keeping the
+ * object on the left (+1), which carries the robot round to the side
+ * opposite Home; to the right: -1. In the check turn (2.7 s a turn) the
+ * object was ahead when the turn began: Home straight ahead after a
+ * quarter turn lies to the object's left (+1), after three quarters to
+ * its right (-1). Every draw, not by chance. */
+static void move_around_side_follows_the_goal(void **state)
+{
+	static const struct {
+		enum obp_state from;
+		double turned_s;
+		uint16_t home_first_px, home_last_px; /* 128 px, 60 deg */
+		int8_t side;
+	} cases[] = {
+		{ OBP_PUSH_OBJECT, 0.0, 10, 16, 1 },
+		{ OBP_PUSH_OBJECT, 0.0, 111, 117, -1 },
+		{ OBP_CHECK_FOR_GOAL, 0.675, 61, 66, 1 },
+		{ OBP_CHECK_FOR_GOAL, 2.025, 61, 66, -1 },
+	};
+	size_t c;
+	int i;
+
+	(void)state;
+	r.fw.params.circle_to_goal = 1;
+	for (c = 0; c < sizeof(cases) / sizeof(cases[0]); c++)
+		for (i = 0; i < 8; i++) {
+			rig_put_obp(&r, cases[c].from);
+			fake_hal_clear_blobs(&r.hal);
+			centred_blob(HAL_COLOUR_BLUE, 40);
+			rig_touch_front(&r);
+			if (cases[c].from == OBP_CHECK_FOR_GOAL) {
+				fake_hal_clear_blobs(&r.hal);
+				rig_at(&r, r.hal.time_s + cases[c].turned_s);
+			}
+			fake_hal_add_blob(&r.hal, HAL_COLOUR_RED,
+					  cases[c].home_first_px,
+					  cases[c].home_last_px);
+			rig_step(&r, 0.05);
+			assert_int_equal(r.fw.obp.rec.state,
+					 OBP_MOVE_AROUND_OBJECT);
+			assert_int_equal(r.fw.obp.circle_dir, cases[c].side);
+		}
+}
+
 /* A record out of range stops the wheels (and the shell stays green). */
 static void unknown_state_stops(void **state)
 {
@@ -465,6 +510,7 @@ int main(void)
 		cmocka_unit_test_setup(move_around_backs_off_then_circles,
 				       setup),
 		cmocka_unit_test_setup(move_around_side_is_drawn, setup),
+		cmocka_unit_test_setup(move_around_side_follows_the_goal, setup),
 		cmocka_unit_test_setup(a_new_state_acts_at_once, setup),
 		cmocka_unit_test_setup(unknown_state_stops, setup),
 		cmocka_unit_test_setup(explore_for_object_walks_straight, setup),
