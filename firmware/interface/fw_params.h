@@ -87,6 +87,9 @@ struct fw_params {
 					 spacing sends the explorer to push
 					 (ours); 0: it approaches and may
 					 stand as a guide (the thesis) */
+	float join_near_m;            /* with join_when_goal_near: the goal
+				      first seen this near (0: within its
+				      spacing) sends the explorer to push */
 	float corridor_centre_rad;    /* most a would-be guide veers toward the
 				      middle between its side sonars */
 	float corridor_sonar_max_m;   /* both sides this close: a corridor */

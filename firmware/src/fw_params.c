@@ -73,6 +73,7 @@ struct fw_params fw_params_default(void)
 	p.abandon_on_any_robot = 0;
 	p.explore_goal_timeout_s = 900.0f;
 	p.join_when_goal_near = 1;
+	p.join_near_m = 0.0f;
 	p.corridor_centre_rad = 0.3f;
 	p.corridor_sonar_max_m = 2.5f;
 	p.guide_centred_frac = 0.33f;

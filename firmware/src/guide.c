@@ -151,11 +151,22 @@ static int goal_within_spacing(const struct fw_params *p,
 					   p->guide_spacing_m);
 }
 
+/* Near enough that the trail reaches here: within join_near_m, or
+ * (join_near_m 0) within the spacing a guide keeps. */
+static int goal_first_seen_near(const struct fw_params *p,
+				const struct percept *pc)
+{
+	if (p->join_near_m > 0.0f)
+		return pc->goal.visible &&
+		       pc->goal.distance_m <= p->join_near_m;
+	return goal_within_spacing(p, pc);
+}
+
 static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
 {
 	/* A goal first seen this close means the trail already reaches
 	 * here: one more guide would only crowd it. */
-	if (io->p->join_when_goal_near && goal_within_spacing(io->p, io->pc))
+	if (io->p->join_when_goal_near && goal_first_seen_near(io->p, io->pc))
 		return GUIDE_EV_GOAL_NEAR;
 	if (io->pc->goal.visible)
 		return GUIDE_EV_GOAL_SEEN;

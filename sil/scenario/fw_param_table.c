@@ -69,6 +69,7 @@ const struct fw_param_desc fw_param_table[] = {
 	SWITCH(abandon_on_any_robot),
 	SECONDS(explore_goal_timeout_s, 0),
 	SWITCH(join_when_goal_near),
+	METRES(join_near_m, 0),
 	RADIANS(corridor_centre_rad),
 	METRES(corridor_sonar_max_m, 0),
 	METRES(guide_wall_clearance_m, 0),

@@ -172,6 +172,25 @@ static void explore_for_goal_finds_trail_already_here(void **state)
 	assert_false(fw_is_guide(&r.fw));
 }
 
+/* join_near_m (1.5 m here) narrows "near": a guide first seen at 1.3 m
+ * sends the explorer to push (row 7); one at 2.5 m, within the 3.5 m
+ * spacing but beyond 1.5 m, is approached (row 6): the trail does not
+ * quite reach here, so it may stand. */
+static void explore_for_goal_near_is_join_near_m(void **state)
+{
+	(void)state;
+	r.fw.params.join_near_m = 1.5f;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f, 2.5f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN, GUIDE_APPROACH_GOAL);
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f, 1.3f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+}
+
 /* The thesis's rule (join_when_goal_near = 0): a near goal is approached
  * like any other. */
 static void explore_for_goal_near_goal_approached_as_thesis(void **state)
@@ -623,6 +642,8 @@ int main(void)
 		cmocka_unit_test_setup(guide_wait_restarts_and_can_be_off,
 				       setup_on),
 		cmocka_unit_test_setup(a_robot_in_the_line_of_sight_is_waited_for,
+				       setup),
+		cmocka_unit_test_setup(explore_for_goal_near_is_join_near_m,
 				       setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
