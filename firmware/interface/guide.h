@@ -38,7 +38,7 @@ enum guide_event {
 	GUIDE_EVENT_COUNT
 };
 
-#define GUIDE_TRANSITION_COUNT 16
+#define GUIDE_TRANSITION_COUNT 17
 
 extern const struct fsm_table guide_table;
 

@@ -46,6 +46,7 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_LIGHT_AND_TURN },
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE },
 	{ GUIDE_LIGHT_AND_TURN, GUIDE_EV_TIMEOUT, GUIDE_EXPLORE_FOR_OBJECT },
+	{ GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE },
 };
 /* clang-format on */
 
@@ -153,8 +154,8 @@ static int goal_within_spacing(const struct fw_params *p,
 
 /* Near enough that the trail reaches here: within join_near_m, or
  * (join_near_m 0) within the spacing a guide keeps. */
-static int goal_first_seen_near(const struct fw_params *p,
-				const struct percept *pc)
+static int trail_reaches_here(const struct fw_params *p,
+			      const struct percept *pc)
 {
 	if (p->join_near_m > 0.0f)
 		return pc->goal.visible &&
@@ -166,7 +167,7 @@ static uint8_t explore_goal_event(const void *c, const struct fsm_io *io)
 {
 	/* A goal first seen this close means the trail already reaches
 	 * here: one more guide would only crowd it. */
-	if (io->p->join_when_goal_near && goal_first_seen_near(io->p, io->pc))
+	if (io->p->join_when_goal_near && trail_reaches_here(io->p, io->pc))
 		return GUIDE_EV_GOAL_NEAR;
 	if (io->pc->goal.visible)
 		return GUIDE_EV_GOAL_SEEN;
@@ -261,6 +262,11 @@ static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 		return GUIDE_EV_ROBOT_IN_SIGHT;
 	if (pc->now_s - ctx->goal_seen_s > (double)io->p->target_lost_s)
 		return GUIDE_EV_GOAL_LOST;
+	/* Walked up to a guide without finding a place to stand (a wall
+	 * too near, off-centre): standing beside it would add nothing. */
+	if (io->p->join_when_goal_near && io->p->join_near_m > 0.0f &&
+	    trail_reaches_here(io->p, pc))
+		return GUIDE_EV_GOAL_NEAR;
 	return placed(io->p, pc) ? GUIDE_EV_PLACED : FSM_NO_EVENT;
 }
 

@@ -172,6 +172,30 @@ static void explore_for_goal_finds_trail_already_here(void **state)
 	assert_false(fw_is_guide(&r.fw));
 }
 
+/* guide_table row 16: approaching, a guide comes within join_near_m
+ * (1.5 m) before the robot found a place to stand (here a wall 0.3 m off
+ * its side): it joins the pushers rather than stand beside that guide.
+ * At 1.6 m not yet; with join_near_m 0 never. */
+static void approach_goal_joins_when_it_reaches_a_guide(void **state)
+{
+	(void)state;
+	r.fw.params.join_near_m = 1.5f;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.0f, 0.128f, 1.6f);
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.0f, 0.128f, 1.4f);
+	r.fw.params.join_near_m = 0.0f;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	r.fw.params.join_near_m = 1.5f;
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
+}
+
 /* join_near_m (1.5 m here) narrows "near": a guide first seen at 1.3 m
  * sends the explorer to push (row 7); one at 2.5 m, within the 3.5 m
  * spacing but beyond 1.5 m, is approached (row 6): the trail does not
@@ -645,6 +669,8 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_near_is_join_near_m,
 				       setup),
+		cmocka_unit_test_setup(
+			approach_goal_joins_when_it_reaches_a_guide, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 
