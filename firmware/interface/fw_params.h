@@ -54,8 +54,11 @@ struct fw_params {
 	float object_diameter_m;   /* ... and to the object */
 
 	/* OBP (Push Mode) */
-	float push_check_s;    /* push this long, then check again */
-	float check_backoff_s; /* a pusher reverses this long before it
+	float push_check_s;         /* push this long, then check again */
+	uint8_t goal_beside_hidden; /* 1: a goal in view only beside the
+				       object's edge counts as hidden by it
+				       (ours); 0: any of it seen counts */
+	float check_backoff_s;      /* a pusher reverses this long before it
 				  looks for the goal; 0 = at the object */
 	float move_around_min_s, move_around_max_s;
 	float move_around_bearing_rad; /* object kept this far off-centre */
@@ -65,6 +68,8 @@ struct fw_params {
 				   0: a random way (Chen et al.) */
 	float move_around_max_frac;    /* turn away when the object is wider */
 	float approach_timeout_s;      /* give up an approach after this */
+	uint8_t face_first;     /* 1: an object cut off by the image's edge is
+			       faced on the spot before it is approached */
 	float target_lost_s;    /* a target out of view this long is lost */
 	float search_turn_s;    /* a pusher that lost the object first turns
 				   toward where it was this long; 0 = walks

@@ -85,6 +85,13 @@ float motion_corridor_correction(const struct fw_params *p,
  */
 int motion_near_wall_side(const struct fw_params *p, const struct percept *pc);
 
+/* Something touches the robot's left (side > 0) or right (side < 0)
+ * flank: its 43- or 77-degree IR at MOTION_TOUCH_ACTIVATION or more. */
+int motion_side_touching(const struct percept *pc, int side);
+
+/* The IR activation of a touch, about 2 cm (2000 counts). */
+#define MOTION_TOUCH_ACTIVATION 0.8f
+
 /* Turn on the spot: dir +1 left (counter-clockwise), -1 right. */
 void motion_turn(int dir, int16_t pwm, struct fw_command *cmd);
 

@@ -20,6 +20,7 @@ struct percept_target {
 	float width_frac;  /* share of the image's width it covers */
 	float distance_m;  /* estimated from its apparent width and true size */
 	uint16_t first_px, last_px;
+	uint8_t at_edge; /* it reaches the image's edge: maybe wider */
 };
 
 struct percept {

@@ -54,6 +54,7 @@ struct fw_params fw_params_default(void)
 	p.object_diameter_m = 0.45f;
 
 	p.push_check_s = 12.0f;
+	p.goal_beside_hidden = 0;
 	p.check_backoff_s = 0.0f;
 	p.move_around_min_s = 3.0f;
 	p.move_around_max_s = 8.0f;
@@ -62,6 +63,7 @@ struct fw_params fw_params_default(void)
 	p.circle_to_goal = 0;
 	p.move_around_max_frac = 0.7f;
 	p.approach_timeout_s = 40.0f;
+	p.face_first = 0;
 	p.target_lost_s = 2.0f;
 	p.search_timeout_s = 180.0f;
 	p.search_turn_s = 0.0f;

@@ -177,6 +177,15 @@ int motion_near_wall_side(const struct fw_params *p, const struct percept *pc)
 	return left ? 1 : -1;
 }
 
+int motion_side_touching(const struct percept *pc, int side)
+{
+	int a = side > 0 ? HAL_IR_LEFT_45 : HAL_IR_RIGHT_45;
+	int b = side > 0 ? HAL_IR_LEFT_90 : HAL_IR_RIGHT_90;
+
+	return pc->ir[a] >= MOTION_TOUCH_ACTIVATION ||
+	       pc->ir[b] >= MOTION_TOUCH_ACTIVATION;
+}
+
 void motion_turn(int dir, int16_t pwm, struct fw_command *cmd)
 {
 	int16_t v = dir >= 0 ? pwm : (int16_t)-pwm;

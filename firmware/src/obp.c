@@ -66,6 +66,25 @@ static const struct fsm_transition obp_transitions[] = {
 };
 /* clang-format on */
 
+/* The goal in view right beside (or over) the object's span. */
+static int goal_by_object(const struct percept *pc)
+{
+	return pc->object.visible &&
+	       (int)pc->goal.first_px <=
+		       (int)pc->object.last_px + KEEP_GOAL_EDGE_PX &&
+	       (int)pc->goal.last_px + KEEP_GOAL_EDGE_PX >=
+		       (int)pc->object.first_px;
+}
+
+/* The goal counts as seen: in view, and (with goal_beside_hidden) not
+ * only peeking out beside the object: a goal wider than the object
+ * behind it, as Home near the end, is never hidden whole. */
+static int goal_seen(const struct fw_params *p, const struct percept *pc)
+{
+	return pc->goal.visible &&
+	       !(p->goal_beside_hidden && goal_by_object(pc));
+}
+
 /* Time since the object was last in view is over the limit. */
 static int object_lost(const struct obp_ctx *ctx, const struct fsm_io *io)
 {
@@ -78,11 +97,19 @@ static double in_state(const struct obp_ctx *ctx, const struct fsm_io *io)
 	return fsm_time_in_state(&ctx->rec, io->pc->now_s);
 }
 
-/* Turn toward where the object was last seen. */
+/* Turn toward where the object was last seen. Touching it with that
+ * side (out of the camera's view, beside the robot), a turn on the spot
+ * only rolls the robot round it: back away first. */
 static void look_for_object(const struct obp_ctx *ctx, const struct fsm_io *io)
 {
-	motion_turn(ctx->object_bearing >= 0.0f ? 1 : -1, io->p->turn_pwm,
-		    io->cmd);
+	int dir = ctx->object_bearing >= 0.0f ? 1 : -1;
+
+	if (motion_side_touching(io->pc, dir)) {
+		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
+		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
+		return;
+	}
+	motion_turn(dir, io->p->turn_pwm, io->cmd);
 }
 
 /* ---- Search Object: the explorers' random walk ---------------------- */
@@ -166,6 +193,14 @@ static void approach_act(void *c, const struct fsm_io *io)
 		look_for_object(c, io);
 		return;
 	}
+	/* Cut off by the image's edge it may be right beside the robot:
+	 * face it before driving, or avoidance (seeing it small) would
+	 * circle the robot round it for ever. */
+	if (io->p->face_first && pc->object.at_edge) {
+		motion_turn(pc->object.bearing_rad >= 0.0f ? 1 : -1,
+			    io->p->turn_pwm, io->cmd);
+		return;
+	}
 	/* Far off, avoid what is in the way; close, the object is what the
 	 * IR sees, so stop avoiding it, and slow down: a robot arriving from
 	 * the goal's side must not shove it. */
@@ -180,7 +215,7 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 {
 	const struct obp_ctx *ctx = c;
 
-	if (io->pc->goal.visible)
+	if (goal_seen(io->p, io->pc))
 		return OBP_EV_GOAL_VISIBLE;
 	if (in_state(ctx, io) <
 	    (double)io->p->check_backoff_s + (double)io->p->scan_duration_s)
@@ -214,7 +249,7 @@ static uint8_t push_event(const void *c, const struct fsm_io *io)
 	const struct obp_ctx *ctx = c;
 	const struct percept *pc = io->pc;
 
-	if (pc->goal.visible)
+	if (goal_seen(io->p, pc))
 		return OBP_EV_GOAL_VISIBLE;
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
@@ -433,16 +468,6 @@ static int8_t goal_side_of_object(const struct obp_ctx *ctx,
 	if (a < 0.0)
 		a += FW_TWO_PI;
 	return a < 0.5 * FW_TWO_PI ? 1 : -1;
-}
-
-/* The goal in view right beside (or over) the object's span. */
-static int goal_by_object(const struct percept *pc)
-{
-	return pc->object.visible &&
-	       (int)pc->goal.first_px <=
-		       (int)pc->object.last_px + KEEP_GOAL_EDGE_PX &&
-	       (int)pc->goal.last_px + KEEP_GOAL_EDGE_PX >=
-		       (int)pc->object.first_px;
 }
 
 void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,

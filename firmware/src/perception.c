@@ -94,6 +94,8 @@ static void fill_target(struct percept_target *t,
 	t->visible = 1;
 	t->first_px = b->first_px;
 	t->last_px = b->last_px;
+	t->at_edge = b->first_px == 0 ||
+		     (int)b->last_px + 1 >= (int)f->width_px;
 	t->width_frac = (float)b->width_px / (float)f->width_px;
 	/* Pixel 0 is the robot's left: left of centre is a positive bearing. */
 	t->bearing_rad = (centre - b->centroid_px) * px_rad;

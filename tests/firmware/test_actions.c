@@ -110,6 +110,53 @@ static void approach_avoids_only_while_the_object_is_small(void **state)
 	assert_int_equal(r.hal.left_pwm, r.hal.right_pwm);
 }
 
+/* face_first: an object cut off by the image's edge (pixel 0, the
+ * left) may be right beside the robot: it turns left on the spot rather
+ * than drive (avoidance would circle it round the object). Once the blob
+ * is clear of the edge it drives again; off, it drives at once. */
+static void approach_faces_an_object_at_the_edge(void **state)
+{
+	(void)state;
+	r.fw.params.face_first = 1;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 0, 9);
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 118, 127);
+	rig_step(&r, 0.05);
+	wheels(350, -350);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 1, 10);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.left_pwm > 0 || r.hal.right_pwm > 0);
+	assert_true(r.hal.left_pwm + r.hal.right_pwm > 0);
+	r.fw.params.face_first = 0;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 0, 9);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.left_pwm + r.hal.right_pwm > 0);
+}
+
+/* Looking for the object it touches with its left flank (the 43-degree
+ * IR at contact): a turn on the spot would only roll it round the
+ * object, so it backs straight off first; then it turns. */
+static void look_for_object_backs_off_a_touch(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	r.fw.obp.object_bearing = 1.2f; /* last seen on the left */
+	r.hal.ir[HAL_IR_LEFT_45] = 3000;
+	rig_step(&r, 0.05);
+	wheels(-440, -440);
+	r.hal.ir[HAL_IR_LEFT_45] = 40;
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+	r.hal.ir[HAL_IR_RIGHT_90] = 3000; /* the other flank: no matter */
+	rig_step(&r, 0.05);
+	wheels(-350, 350);
+}
+
 /* Out of view, it turns toward where the object was last seen: left when
  * it has never been seen, right after seeing it on the right. */
 static void approach_turns_toward_the_last_sighting(void **state)
@@ -502,6 +549,9 @@ int main(void)
 			approach_avoids_only_while_the_object_is_small, setup),
 		cmocka_unit_test_setup(approach_turns_toward_the_last_sighting,
 				       setup),
+		cmocka_unit_test_setup(approach_faces_an_object_at_the_edge,
+				       setup),
+		cmocka_unit_test_setup(look_for_object_backs_off_a_touch, setup),
 		cmocka_unit_test_setup(check_for_goal_turns_left_on_the_spot,
 				       setup),
 		cmocka_unit_test_setup(check_for_goal_backs_off_first, setup),

@@ -129,6 +129,37 @@ static void check_from_a_step_back(void **state)
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 }
 
+/* goal_beside_hidden: Home peeking out within 6 px of the object's edge
+ * (object px 30-97, Home 100-110) is behind the object: the check ends
+ * in a push (row 4), not a move (row 5); Home clear of the object (px
+ * 110-120) is seen (row 5). Off, any of Home seen counts (row 5). The
+ * same holds while pushing (row 6). */
+static void a_goal_beside_the_object_is_hidden_by_it(void **state)
+{
+	(void)state;
+	r.fw.params.goal_beside_hidden = 1;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 30, 97);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 100, 110);
+	rig_touch_front(&r);
+	rig_at(&r, (double)r.fw.params.scan_duration_s);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	rig_step(&r, 0.05);
+	stays(OBP_PUSH_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 30, 97);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 110, 120);
+	rig_step(&r, 0.05);
+	expect(OBP_PUSH_OBJECT, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+	r.fw.params.goal_beside_hidden = 0;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 30, 97);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 100, 110);
+	rig_step(&r, 0.05);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+}
+
 /* Fig. 2.3: Check for Goal --goal seen--> Move Around Object (row 5): a
  * pusher that can see the goal is on the wrong side. */
 static void check_sees_home(void **state)
@@ -539,6 +570,8 @@ int main(void)
 		cmocka_unit_test_setup(approach_times_out, setup),
 		cmocka_unit_test_setup(check_finds_goal_occluded, setup),
 		cmocka_unit_test_setup(check_from_a_step_back, setup),
+		cmocka_unit_test_setup(a_goal_beside_the_object_is_hidden_by_it,
+				       setup),
 		cmocka_unit_test_setup(check_sees_home, setup),
 		cmocka_unit_test_setup(check_sees_guide, setup),
 		cmocka_unit_test_setup(push_sees_guide_beside_object, setup),
