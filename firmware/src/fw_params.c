@@ -43,7 +43,7 @@ struct fw_params fw_params_default(void)
 	p.walk_turn_max_s = 1.5f;
 	p.walk_wall_m = 0.4f;
 	p.walk_room_bias = 0.75f;
-	p.follow_share = 0.5f;
+	p.follow_share = 1.0f;
 	p.follow_wall_m = 0.5f;
 	p.follow_lost_m = 1.2f;
 	p.follow_turn_rad = 0.6f;
@@ -54,45 +54,45 @@ struct fw_params fw_params_default(void)
 	p.object_diameter_m = 0.45f;
 
 	p.push_check_s = 12.0f;
-	p.goal_beside_hidden = 0;
-	p.check_backoff_s = 0.0f;
+	p.goal_beside_hidden = 1;
+	p.check_backoff_s = 2.5f;
 	p.move_around_min_s = 3.0f;
 	p.move_around_max_s = 8.0f;
 	p.move_around_bearing_rad = 0.4f;
 	p.move_around_backoff_s = 1.0f;
-	p.circle_to_goal = 0;
+	p.circle_to_goal = 1;
 	p.move_around_max_frac = 0.7f;
 	p.approach_timeout_s = 40.0f;
-	p.face_first = 0;
+	p.face_first = 1;
 	p.target_lost_s = 2.0f;
 	p.search_timeout_s = 180.0f;
-	p.search_turn_s = 0.0f;
+	p.search_turn_s = 2.7f;
 
-	p.guide_spacing_home_m = 5.0f;
-	p.guide_spacing_m = 3.5f;
+	p.guide_spacing_home_m = 6.0f;
+	p.guide_spacing_m = 5.5f;
 	p.guide_join_m = 1.0f;
 	p.los_margin_px = 2;
 	p.abandon_on_any_robot = 0;
 	p.explore_goal_timeout_s = 900.0f;
 	p.join_when_goal_near = 1;
-	p.join_near_m = 0.0f;
+	p.join_near_m = 1.5f;
 	p.corridor_centre_rad = 0.3f;
 	p.corridor_sonar_max_m = 2.5f;
 	p.guide_centred_frac = 0.33f;
 	p.guide_wall_clearance_m = 0.6f;
 
-	/* Issue #10's behaviours, all off: none improved the 10-seed tuning
-	 * runs (docs/experiments.md). The values tried: rest_s 30,
-	 * trail_repair_s 120, guide_wait_max_s 900, abandon_max 3,
-	 * keep_goal 1. */
+	/* Issue #10's behaviours: those on by default were measured on
+	 * exp1, exp2 and generated maps (docs/experiments.md, the ablation
+	 * table); pushing off walls (push_wall_m) and walking to the object
+	 * along walls (seek_follow_share) did worse and are off. */
 	p.rest_s = 0.0f;
 	p.rest_crowd_robots = 2;
 	p.rest_near_frac = 0.5f;
 	p.trail_repair_s = 0.0f;
 	p.guide_wait_max_s = 0.0f;
 	p.abandon_max = 0;
-	p.abandon_wait_s = 0.0f;
-	p.keep_goal = 0;
+	p.abandon_wait_s = 20.0f;
+	p.keep_goal = 1;
 	p.push_wall_m = 0.0f;
 	p.seek_follow_share = 0.0f;
 	p.follow_max_s = 0.0f;

@@ -216,6 +216,15 @@ static struct fw_params thesis_params(void)
 	p.explore_goal_timeout_s = 0.0f; /* explorers never give up */
 	p.join_when_goal_near = 0;       /* a near goal is approached */
 	p.guide_wall_clearance_m = 0.0f; /* guides stand anywhere */
+	/* Issue #10's additions, off (docs/firmware.md). */
+	p.goal_beside_hidden = 0; /* any of the goal seen counts */
+	p.check_backoff_s = 0.0f; /* look for the goal at the object */
+	p.circle_to_goal = 0;     /* circle either way */
+	p.face_first = 0;         /* approach at once */
+	p.search_turn_s = 0.0f;   /* walk off at once */
+	p.join_near_m = 0.0f;     /* (join_when_goal_near is off) */
+	p.abandon_wait_s = 0.0f;  /* abandon at once */
+	p.keep_goal = 0;          /* circle the drawn time */
 	return p;
 }
 

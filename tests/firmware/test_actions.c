@@ -45,11 +45,13 @@ static void centred_blob(enum hal_colour c, int n)
 
 /* ---- Push Mode ----------------------------------------------------- */
 
+/* Search: after its look toward the last sighting (search_turn_s,
+ * 2.7 s), a straight run at cruise. */
 static void search_walks_straight_at_cruise(void **state)
 {
 	(void)state;
 	rig_put_obp(&r, OBP_SEARCH_OBJECT);
-	rig_step(&r, 0.05);
+	rig_at(&r, 2.75);
 	wheels(440, 440);
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
 }
@@ -83,7 +85,8 @@ static void approach_slows_down_near_the_object(void **state)
 	wheels_near(253, 253);
 	r.fw.params.object_reached_frac = 1.5f; /* never reached */
 	fake_hal_clear_blobs(&r.hal);
-	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 0, 127);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 1,
+			  126); /* clear of the edge */
 	rig_step(&r, 0.05);
 	wheels_near(145, 145);
 }
@@ -173,11 +176,13 @@ static void approach_turns_toward_the_last_sighting(void **state)
 	wheels(350, -350);
 }
 
+/* Check for Goal: after its step back (check_backoff_s, 2.5 s), a turn
+ * to the left on the spot. */
 static void check_for_goal_turns_left_on_the_spot(void **state)
 {
 	(void)state;
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
-	rig_step(&r, 0.05);
+	rig_at(&r, 2.55);
 	wheels(-350, 350);
 }
 
@@ -275,11 +280,11 @@ static void a_new_state_acts_at_once(void **state)
 {
 	(void)state;
 	rig_put_obp(&r, OBP_PUSH_OBJECT);
-	centred_blob(HAL_COLOUR_BLUE, 110);
+	centred_blob(HAL_COLOUR_BLUE, 60);
 	rig_touch_front(&r);
 	rig_step(&r, 0.05);
 	wheels(440, 440);
-	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 0, 5);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 0, 5); /* clear of it */
 	rig_step(&r, 0.05);
 	assert_int_equal(r.fw.obp.rec.state, OBP_MOVE_AROUND_OBJECT);
 	wheels(-440, -440);
@@ -291,6 +296,7 @@ static void move_around_side_is_drawn(void **state)
 	int left = 0, right = 0, i;
 
 	(void)state;
+	r.fw.params.circle_to_goal = 0; /* Chen et al.'s random side */
 	for (i = 0; i < 16; i++) {
 		rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 		fake_hal_clear_blobs(&r.hal);
@@ -305,12 +311,13 @@ static void move_around_side_is_drawn(void **state)
 }
 
 /* circle_to_goal: the side follows where the goal was seen. Pushing
- * (object dead ahead, px 44-83), Home at px 10-16, to the left: circle keeping the
- * object on the left (+1), which carries the robot round to the side
- * opposite Home; to the right: -1. In the check turn (2.7 s a turn) the
- * object was ahead when the turn began: Home straight ahead after a
- * quarter turn lies to the object's left (+1), after three quarters to
- * its right (-1). Every draw, not by chance. */
+ * (object dead ahead, px 44-83), Home at px 10-16, to the left: circle
+ * keeping the object on the left (+1), which carries the robot round to
+ * the side opposite Home; to the right: -1. In the check turn (2.7 s a
+ * turn, after its 2.5 s step back) the object was ahead when the turn
+ * began: Home straight ahead after a quarter turn lies to the object's
+ * left (+1), after three quarters to its right (-1). Every draw, not by
+ * chance. */
 static void move_around_side_follows_the_goal(void **state)
 {
 	static const struct {
@@ -321,8 +328,8 @@ static void move_around_side_follows_the_goal(void **state)
 	} cases[] = {
 		{ OBP_PUSH_OBJECT, 0.0, 10, 16, 1 },
 		{ OBP_PUSH_OBJECT, 0.0, 111, 117, -1 },
-		{ OBP_CHECK_FOR_GOAL, 0.675, 61, 66, 1 },
-		{ OBP_CHECK_FOR_GOAL, 2.025, 61, 66, -1 },
+		{ OBP_CHECK_FOR_GOAL, 2.5 + 0.675, 61, 66, 1 },
+		{ OBP_CHECK_FOR_GOAL, 2.5 + 2.025, 61, 66, -1 },
 	};
 	size_t c;
 	int i;

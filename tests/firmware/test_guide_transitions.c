@@ -163,6 +163,9 @@ static void explore_for_goal_sees_guide(void **state)
 static void explore_for_goal_finds_trail_already_here(void **state)
 {
 	(void)state;
+	/* "Near" as the spacing (join_near_m 0); join_near_m has its own
+	 * test. */
+	r.fw.params.join_near_m = 0.0f;
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f,
 			    r.fw.params.guide_spacing_m - 0.5f);
@@ -244,14 +247,20 @@ static void explore_for_goal_never_gives_up_as_thesis(void **state)
 static void goal_spacing_depends_on_the_goal(void **state)
 {
 	(void)state;
+	/* "Near" as the spacing (join_near_m 0); join_near_m has its own
+	 * test. */
+	r.fw.params.join_near_m = 0.0f;
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	/* 5 m from Home, 3.5 m from a guide: 4.5 m is near Home only. */
+	r.fw.params.guide_spacing_home_m = 5.0f;
+	r.fw.params.guide_spacing_m = 3.5f;
 	see_home_at(4.5f);
 	rig_step(&r, 0.05);
 	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
 
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
 	fake_hal_clear_blobs(&r.hal);
-	see_guide_at(4.0f);
+	see_guide_at(4.5f);
 	rig_step(&r, 0.05);
 	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN, GUIDE_APPROACH_GOAL);
 
@@ -279,8 +288,10 @@ static void explore_for_goal_gives_up(void **state)
 static void approach_goal_abandons_for_robot_in_sight(void **state)
 {
 	(void)state;
+	/* Abandon at once, as the thesis (waiting has its own test). */
+	r.fw.params.abandon_wait_s = 0.0f;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
-	see_home_at(5.0f);
+	see_home_at(r.fw.params.guide_spacing_home_m + 1.0f);
 	/* A robot nearer than Home, right in front of it. */
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 1.0f);
 	rig_step(&r, 0.05);
@@ -292,7 +303,7 @@ static void approach_goal_ignores_robot_off_the_line(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
-	see_home_at(5.0f);
+	see_home_at(r.fw.params.guide_spacing_home_m + 1.0f);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.4f, 0.128f, 1.0f);
 	rig_step(&r, 0.05);
 	stays(GUIDE_APPROACH_GOAL);
@@ -303,6 +314,8 @@ static void approach_goal_ignores_robot_off_the_line(void **state)
 static void approach_goal_ignores_robot_behind_goal_unless_strict(void **state)
 {
 	(void)state;
+	/* Abandon at once, as the thesis (waiting has its own test). */
+	r.fw.params.abandon_wait_s = 0.0f;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
 	see_home_at(r.fw.params.guide_spacing_home_m + 1.0f);
 	/* Same bearing, but farther than Home: behind it, not in the way. */
@@ -496,11 +509,11 @@ static int setup_on(void **state)
 	return 0;
 }
 
-/* Home 5 m off with a robot right in front of it, nearer. */
+/* Home 1 m beyond its spacing with a robot right in front of it, nearer. */
 static void see_home_blocked(void)
 {
 	fake_hal_clear_blobs(&r.hal);
-	see_home_at(5.0f);
+	see_home_at(r.fw.params.guide_spacing_home_m + 1.0f);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 1.0f);
 }
 
@@ -512,6 +525,8 @@ static void abandons_are_capped(void **state)
 	int i;
 
 	(void)state;
+	/* Abandon at once, as the thesis (waiting has its own test). */
+	r.fw.params.abandon_wait_s = 0.0f;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
 	for (i = 0; i < 3; i++) {
 		fsm_reset(&r.fw.guide.rec, GUIDE_APPROACH_GOAL, r.hal.time_s);
@@ -547,7 +562,7 @@ static void a_robot_in_the_line_of_sight_is_waited_for(void **state)
 	assert_int_equal(r.hal.left_pwm, 0);
 	assert_int_equal(r.hal.right_pwm, 0);
 	fake_hal_clear_blobs(&r.hal);
-	see_home_at(5.0f);
+	see_home_at(r.fw.params.guide_spacing_home_m + 1.0f);
 	rig_step(&r, 0.05);
 	stays(GUIDE_APPROACH_GOAL);
 	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm > 0);
@@ -565,6 +580,8 @@ static void abandon_max_zero_always_abandons(void **state)
 	int i;
 
 	(void)state;
+	/* Abandon at once, as the thesis (waiting has its own test). */
+	r.fw.params.abandon_wait_s = 0.0f;
 	r.fw.params.abandon_max = 0;
 	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
 	for (i = 0; i < 6; i++) {

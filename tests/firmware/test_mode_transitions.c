@@ -191,13 +191,15 @@ static void pusher_with_no_trail_turns_guide_at_the_object(void **state)
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	r.fw.obp.repair_after_s = 120.0;
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);
+	/* The check, from 118 s: 2.5 s backing off, a 2.7 s turn. */
 	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 118.0);
-	rig_at(&r, 121.0);
+	rig_at(&r, 123.5);
 	expect(MODE_PUSH, MODE_EV_TRAIL_LOST, MODE_GUIDE);
 	assert_int_equal(r.fw.guide.rec.state, GUIDE_CHECK_HOME_OBJECT);
 	assert_string_equal(fw_state_name(&r.fw), "guide/check-home-object");
-	/* Its check still sees no goal: it explores for one. */
-	rig_at(&r, 124.0);
+	/* Its check (a turn, no backing off) still sees no goal: it
+	 * explores for one. */
+	rig_at(&r, 126.5);
 	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_GOAL);
 }
 

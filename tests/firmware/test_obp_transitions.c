@@ -96,16 +96,19 @@ static void approach_times_out(void **state)
 	expect(OBP_APPROACH_OBJECT, OBP_EV_TIMEOUT, OBP_SEARCH_OBJECT);
 }
 
-/* Fig. 2.3: Check for Goal --goal not seen--> Push Object (row 4), once a
- * full turn (scan_duration_s) is over: at that instant, not before. */
+/* Fig. 2.3: Check for Goal --goal not seen--> Push Object (row 4), once
+ * the step back (check_backoff_s, 2.5 s) and a full turn
+ * (scan_duration_s, 2.7 s) are over: at 5.2 s, not before. */
 static void check_finds_goal_occluded(void **state)
 {
 	(void)state;
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	see_object_touching();
-	rig_at(&r, (double)r.fw.params.scan_duration_s - 0.01);
+	rig_at(&r, (double)r.fw.params.check_backoff_s +
+			   (double)r.fw.params.scan_duration_s - 0.01);
 	stays(OBP_CHECK_FOR_GOAL);
-	rig_at(&r, (double)r.fw.params.scan_duration_s);
+	rig_at(&r, (double)r.fw.params.check_backoff_s +
+			   (double)r.fw.params.scan_duration_s);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 }
 
@@ -124,6 +127,7 @@ static void check_from_a_step_back(void **state)
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
 	rig_step(&r, 0.05);
+	fake_hal_clear_blobs(&r.hal); /* turned away from the object */
 	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.3f, 0.5f, 2.0f);
 	rig_step(&r, 0.05);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
@@ -142,7 +146,8 @@ static void a_goal_beside_the_object_is_hidden_by_it(void **state)
 	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 30, 97);
 	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 100, 110);
 	rig_touch_front(&r);
-	rig_at(&r, (double)r.fw.params.scan_duration_s);
+	rig_at(&r, (double)r.fw.params.check_backoff_s +
+			   (double)r.fw.params.scan_duration_s);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 	rig_step(&r, 0.05);
 	stays(OBP_PUSH_OBJECT);
@@ -185,6 +190,9 @@ static void check_sees_guide(void **state)
 static void push_sees_guide_beside_object(void **state)
 {
 	(void)state;
+	/* Over the object's span: the thesis's rule (any of the goal seen
+	 * counts); goal_beside_hidden has its own test. */
+	r.fw.params.goal_beside_hidden = 0;
 	rig_put_obp(&r, OBP_PUSH_OBJECT);
 	see_object_touching();
 	rig_step(&r, 0.05);
@@ -226,7 +234,10 @@ static void push_loses_contact(void **state)
 	(void)state;
 	rig_put_obp(&r, OBP_PUSH_OBJECT);
 	see_object_far();
-	rig_step(&r, 0.05);
+	/* Not before the way back from the check's step back: 1.5 x 2.5 s. */
+	rig_at(&r, 3.7);
+	stays(OBP_PUSH_OBJECT);
+	rig_at(&r, 3.75);
 	expect(OBP_PUSH_OBJECT, OBP_EV_CONTACT_LOST, OBP_APPROACH_OBJECT);
 }
 
@@ -250,6 +261,7 @@ static void push_drives_back_after_a_step_back(void **state)
 static void push_keeps_contact(void **state)
 {
 	(void)state;
+	r.fw.params.check_backoff_s = 0.0f; /* no way back to wait for */
 	rig_put_obp(&r, OBP_PUSH_OBJECT);
 	see_object_far();
 	rig_touch_front(&r);
@@ -337,13 +349,13 @@ static int setup_on(void **state)
 	return 0;
 }
 
-/* Off by default: the controller as before issue #10. */
-static void new_behaviours_are_off_by_default(void **state)
+/* Resting and trail repair are off by default: two robots in front of
+ * the object do not make an approach crowded. */
+static void resting_and_repair_are_off_by_default(void **state)
 {
 	(void)state;
 	assert_true(r.fw.params.rest_s == 0.0f);
 	assert_true(r.fw.params.trail_repair_s == 0.0f);
-	assert_int_equal(r.fw.params.keep_goal, 0);
 	rig_put_obp(&r, OBP_APPROACH_OBJECT);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.15f, 0.128f, 0.45f);
@@ -458,11 +470,12 @@ static void check_with_no_goal_for_long_loses_the_trail(void **state)
 		    r.fw.obp.repair_after_s < 240.0);
 	r.fw.obp.repair_after_s = 120.0;
 	see_object_touching();
-	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 117.0);
+	/* Each check: 2.5 s back, a 2.7 s turn. */
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 114.0);
 	rig_at(&r, 120.0);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 120.0);
-	rig_at(&r, 123.0);
+	rig_at(&r, 126.0);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST);
 }
 
@@ -480,12 +493,12 @@ static void goal_seen_keeps_the_trail(void **state)
 	fake_hal_clear_blobs(&r.hal);
 	see_object_touching();
 	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 200.0);
-	rig_at(&r, 203.0);
+	rig_at(&r, 206.0);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 
 	r.fw.params.trail_repair_s = 0.0f;
 	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 1000.0);
-	rig_at(&r, 1003.0);
+	rig_at(&r, 1006.0);
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 }
 
@@ -586,7 +599,8 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(move_around_loses_object, setup),
 		cmocka_unit_test_setup(search_ignores_goal, setup),
-		cmocka_unit_test_setup(new_behaviours_are_off_by_default, setup),
+		cmocka_unit_test_setup(resting_and_repair_are_off_by_default,
+				       setup),
 		cmocka_unit_test_setup(approach_to_a_crowded_side_rests,
 				       setup_on),
 		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup_on),

@@ -32,7 +32,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(walk_turn_max_s, 1.5f);
 	EQ(walk_wall_m, 0.4f);
 	EQ(walk_room_bias, 0.75f);
-	EQ(follow_share, 0.5f);
+	EQ(follow_share, 1.0f);
 	EQ(follow_wall_m, 0.5f);
 	EQ(follow_lost_m, 1.2f);
 	EQ(follow_turn_rad, 0.6f);
@@ -45,29 +45,43 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(robot_diameter_m, 0.128f);
 	EQ(object_diameter_m, 0.45f);
 	EQ(push_check_s, 12.0f);
+	EQ(goal_beside_hidden, 1);
+	EQ(check_backoff_s, 2.5f);
 	EQ(move_around_min_s, 3.0f);
 	EQ(move_around_max_s, 8.0f);
 	EQ(move_around_bearing_rad, 0.4f);
 	EQ(move_around_backoff_s, 1.0f);
 	EQ(move_around_max_frac, 0.7f);
+	EQ(circle_to_goal, 1);
+	EQ(face_first, 1);
 	EQ(approach_timeout_s, 40.0f);
 	EQ(target_lost_s, 2.0f);
 	EQ(search_timeout_s, 180.0f);
-	EQ(guide_spacing_home_m, 5.0f);
-	EQ(guide_spacing_m, 3.5f);
+	EQ(search_turn_s, 2.7f);
+	EQ(guide_spacing_home_m, 6.0f);
+	EQ(guide_spacing_m, 5.5f);
 	EQ(guide_join_m, 1.0f);
 	EQ(los_margin_px, 2);
 	EQ(abandon_on_any_robot, 0);
 	EQ(explore_goal_timeout_s, 900.0f);
 	EQ(join_when_goal_near, 1);
-	/* Issue #10's behaviours: off by default. */
+	EQ(join_near_m, 1.5f);
+	/* Issue #10's behaviours: resting, trail repair, a guide's wait,
+	 * the abandon cap, pushing off walls and wall following to the
+	 * object are off; waiting in the line of sight and keeping the goal
+	 * are on. */
 	EQ(rest_s, 0.0f);
 	EQ(rest_crowd_robots, 2);
 	EQ(rest_near_frac, 0.5f);
 	EQ(trail_repair_s, 0.0f);
 	EQ(guide_wait_max_s, 0.0f);
 	EQ(abandon_max, 0);
-	EQ(keep_goal, 0);
+	EQ(keep_goal, 1);
+	EQ(abandon_wait_s, 20.0f);
+	EQ(push_wall_m, 0.0f);
+	EQ(push_wall_offset_rad, 0.0f);
+	EQ(seek_follow_share, 0.0f);
+	EQ(follow_max_s, 0.0f);
 }
 
 /* Thesis Table 4.1, rows IR1..IR9, columns Motor 1 and Motor 2. */

@@ -29,7 +29,7 @@ static void test_without_section_defaults(void **state)
 	assert_string_equal(sc->firmware.preset, "default");
 	assert_int_equal(sc->firmware.params.cruise_pwm, 440);
 	assert_int_equal(sc->firmware.params.abandon_on_any_robot, 0);
-	assert_true(sc->firmware.params.guide_spacing_m == 3.5f);
+	assert_true(sc->firmware.params.guide_spacing_m == 5.5f);
 	scenario_free(sc);
 }
 
@@ -73,6 +73,18 @@ static void test_thesis_preset(void **state)
 	assert_true(p->explore_goal_timeout_s == 0.0f);
 	assert_int_equal(p->join_when_goal_near, 0);
 	assert_true(p->guide_wall_clearance_m == 0.0f);
+	/* Issue #10's additions are off, each as the thesis has it. */
+	assert_int_equal(p->goal_beside_hidden, 0);
+	assert_true(p->check_backoff_s == 0.0f);
+	assert_int_equal(p->circle_to_goal, 0);
+	assert_int_equal(p->face_first, 0);
+	assert_true(p->search_turn_s == 0.0f);
+	assert_true(p->abandon_wait_s == 0.0f);
+	assert_int_equal(p->keep_goal, 0);
+	assert_true(p->rest_s == 0.0f);
+	assert_true(p->trail_repair_s == 0.0f);
+	assert_true(p->push_wall_m == 0.0f);
+	assert_true(p->seek_follow_share == 0.0f);
 	/* What the thesis gives no number for stays ours. */
 	assert_int_equal(p->cruise_pwm, 440);
 	assert_true(p->braitenberg_weights[2][0] == -70000.0f);
