@@ -100,6 +100,9 @@ struct fw_params {
 	float corridor_sonar_max_m;   /* both sides this close: a corridor */
 	float guide_wall_clearance_m; /* no guide stands with a side sonar
 					 nearer than this */
+	float door_stand_m;           /* ... except in the middle of a passage
+				      this narrow (both 90-degree sonars
+				      nearer): a doorway; 0 = never */
 	float guide_centred_frac;     /* a guide stands only where the corridor
 				      correction is below this share of
 				      corridor_centre_rad */

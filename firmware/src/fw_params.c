@@ -80,13 +80,14 @@ struct fw_params fw_params_default(void)
 	p.corridor_sonar_max_m = 2.5f;
 	p.guide_centred_frac = 0.33f;
 	p.guide_wall_clearance_m = 0.6f;
+	p.door_stand_m = 0.0f;
 
 	/* Issue #10's behaviours: those on by default were measured on
 	 * exp1, exp2 and generated maps (docs/experiments.md, the ablation
 	 * table); pushing off walls (push_wall_m) and walking to the object
 	 * along walls (seek_follow_share) did worse and are off. */
-	p.rest_s = 0.0f;
-	p.rest_crowd_robots = 2;
+	p.rest_s = 30.0f;
+	p.rest_crowd_robots = 3;
 	p.rest_near_frac = 0.5f;
 	p.trail_repair_s = 0.0f;
 	p.guide_wait_max_s = 0.0f;

@@ -12,6 +12,9 @@
  * share of a full turn on the spot, to put it behind (ours: half). */
 #define LEAVE_TURN_SHARE 0.5
 
+/* A doorway's middle: the two side echoes within this of each other. */
+#define DOOR_CENTRED_M 0.15f
+
 static const char *const guide_event_names[] = {
 	[GUIDE_EV_OBJECT_SEEN] = "object-seen",
 	[GUIDE_EV_OBJECT_LOST] = "object-lost",
@@ -233,12 +236,25 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 
 /* Close enough to the goal to stand as the next guide. Bumping into
  * something is no reason to stand: avoidance takes the robot round it. */
+/* In the middle of a doorway: both 90-degree sonars echo within
+ * door_stand_m, and nearly alike. */
+static int in_doorway(const struct fw_params *p, const struct percept *pc)
+{
+	float l = pc->sonar_left_m, r = pc->sonar_right_m;
+
+	return p->door_stand_m > 0.0f && l >= 0.0f && r >= 0.0f &&
+	       l < p->door_stand_m && r < p->door_stand_m &&
+	       fabsf(l - r) <= DOOR_CENTRED_M;
+}
+
 static int placed(const struct fw_params *p, const struct percept *pc)
 {
 	/* Never beside a wall or a corner: the pushers would drive the
-	 * object into it on the way to this guide. */
+	 * object into it on the way to this guide. In a doorway's middle
+	 * is the exception: pushed at, the object goes through. */
 	if (pc->sonar_side_min_m >= 0.0f &&
-	    pc->sonar_side_min_m < p->guide_wall_clearance_m)
+	    pc->sonar_side_min_m < p->guide_wall_clearance_m &&
+	    !in_doorway(p, pc))
 		return 0;
 	/* In a corridor, stand near its middle: the object is pushed
 	 * straight at a guide, and one by a wall drags it along the wall. */

@@ -75,6 +75,7 @@ const struct fw_param_desc fw_param_table[] = {
 	RADIANS(corridor_centre_rad),
 	METRES(corridor_sonar_max_m, 0),
 	METRES(guide_wall_clearance_m, 0),
+	METRES(door_stand_m, 0),
 	ROW(guide_centred_frac, FW_PARAM_FLOAT, 0, 100, 0, ""),
 	SECONDS(rest_s, 0),
 	ROW(rest_crowd_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
@@ -225,6 +226,7 @@ static struct fw_params thesis_params(void)
 	p.join_near_m = 0.0f;     /* (join_when_goal_near is off) */
 	p.abandon_wait_s = 0.0f;  /* abandon at once */
 	p.keep_goal = 0;          /* circle the drawn time */
+	p.rest_s = 0.0f;          /* never rest (thesis: future work) */
 	return p;
 }
 

@@ -337,24 +337,26 @@ static void search_ignores_goal(void **state)
 
 /* ---- Ours (issue #10; docs/firmware.md "Crowds, resting and repair") */
 
-/* Resting and trail repair are off by default (docs/firmware.md); these
- * tests switch them on at the values tried there. */
+/* Trail repair is off by default (docs/firmware.md); these tests switch
+ * it on at the value tried there, and judge a crowd at two robots. */
 static int setup_on(void **state)
 {
 	(void)state;
 	rig_init(&r);
 	r.fw.params.rest_s = 30.0f;
+	r.fw.params.rest_crowd_robots = 2;
 	r.fw.params.trail_repair_s = 120.0f;
 	r.fw.params.keep_goal = 1;
 	return 0;
 }
 
-/* Resting and trail repair are off by default: two robots in front of
- * the object do not make an approach crowded. */
-static void resting_and_repair_are_off_by_default(void **state)
+/* By default trail repair is off, and resting (30 s) judges a crowd at
+ * three robots: two in front of the object do not make an approach
+ * crowded, three do (row 12). */
+static void by_default_three_robots_make_a_crowd(void **state)
 {
 	(void)state;
-	assert_true(r.fw.params.rest_s == 0.0f);
+	assert_true(r.fw.params.rest_s == 30.0f);
 	assert_true(r.fw.params.trail_repair_s == 0.0f);
 	rig_put_obp(&r, OBP_APPROACH_OBJECT);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
@@ -362,6 +364,9 @@ static void resting_and_repair_are_off_by_default(void **state)
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, -0.15f, 0.128f, 0.45f);
 	rig_step(&r, 0.05);
 	stays(OBP_APPROACH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.45f);
+	rig_step(&r, 0.05);
+	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
 }
 
 /* The object 0.75 m off: more than rest_near_frac (0.5) of the view,
@@ -599,7 +604,7 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(move_around_loses_object, setup),
 		cmocka_unit_test_setup(search_ignores_goal, setup),
-		cmocka_unit_test_setup(resting_and_repair_are_off_by_default,
+		cmocka_unit_test_setup(by_default_three_robots_make_a_crowd,
 				       setup),
 		cmocka_unit_test_setup(approach_to_a_crowded_side_rests,
 				       setup_on),

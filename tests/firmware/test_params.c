@@ -66,12 +66,12 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(explore_goal_timeout_s, 900.0f);
 	EQ(join_when_goal_near, 1);
 	EQ(join_near_m, 1.5f);
-	/* Issue #10's behaviours: resting, trail repair, a guide's wait,
-	 * the abandon cap, pushing off walls and wall following to the
-	 * object are off; waiting in the line of sight and keeping the goal
-	 * are on. */
-	EQ(rest_s, 0.0f);
-	EQ(rest_crowd_robots, 2);
+	/* Issue #10's behaviours: trail repair, a guide's wait, the
+	 * abandon cap, pushing off walls and wall following to the object
+	 * are off; resting, waiting in the line of sight and keeping the
+	 * goal are on. */
+	EQ(rest_s, 30.0f);
+	EQ(rest_crowd_robots, 3);
 	EQ(rest_near_frac, 0.5f);
 	EQ(trail_repair_s, 0.0f);
 	EQ(guide_wait_max_s, 0.0f);

@@ -1,0 +1,13 @@
+# docs/experiments.md, the ablation table's exp1 columns: one robot alone
+# (where the Push Mode changes matter most), seeds 1-10.
+scenarios: ../scenarios/exp1.yaml
+robots: [1]
+seeds: 1-10
+variants:
+  - {name: default}
+  - {name: no-check-backoff, firmware: {check_backoff_s: 0}}
+  - {name: no-goal-beside-hidden, firmware: {goal_beside_hidden: 0}}
+  - {name: no-circle-to-goal, firmware: {circle_to_goal: 0}}
+  - {name: no-keep-goal, firmware: {keep_goal: 0}}
+  - {name: no-face-first, firmware: {face_first: 0}}
+  - {name: no-search-turn, firmware: {search_turn_s: 0}}

@@ -1,0 +1,20 @@
+# docs/experiments.md, the ablation table: each of issue #10's defaults
+# switched off alone (and the ones off by default switched on alone), on
+# exp2 with 8 robots, seeds 1-10. The default row is exp2.yaml's.
+scenarios: ../scenarios/exp2.yaml
+robots: [8]
+seeds: 1-10
+variants:
+  - {name: no-check-backoff, firmware: {check_backoff_s: 0}}
+  - {name: no-goal-beside-hidden, firmware: {goal_beside_hidden: 0}}
+  - {name: no-circle-to-goal, firmware: {circle_to_goal: 0}}
+  - {name: no-keep-goal, firmware: {keep_goal: 0}}
+  - {name: no-face-first, firmware: {face_first: 0}}
+  - {name: no-search-turn, firmware: {search_turn_s: 0}}
+  - {name: no-abandon-wait, firmware: {abandon_wait_s: 0}}
+  - {name: follow-half, firmware: {follow_share: 0.5}}
+  - {name: spacing-3.5-5, firmware: {guide_spacing_m: 3.5, guide_spacing_home_m: 5.0}}
+  - {name: join-within-spacing, firmware: {join_near_m: 0}}
+  - {name: rest-on, firmware: {rest_s: 30, rest_crowd_robots: 3}}
+  - {name: trail-repair-on, firmware: {trail_repair_s: 120}}
+  - {name: push-wall-on, firmware: {push_wall_m: 0.45, push_wall_offset_rad: 0.35}}
