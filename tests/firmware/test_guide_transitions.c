@@ -409,6 +409,30 @@ static void no_guide_stands_by_a_wall(void **state)
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
+/* door_stand_m (0.7 m here): in the middle of a doorway (both 90-degree
+ * sonars at 44 cm, within 0.15 m of each other) a guide stands though
+ * the walls are nearer than the 0.6 m clearance (row 11); 30 and 58 cm
+ * is beside a door post, not in its middle: no; off, never. */
+static void a_guide_stands_in_a_doorway(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_at(3.0f);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL); /* off by default */
+	r.fw.params.door_stand_m = 0.7f;
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 58;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
 /* In a corridor a guide stands only near its middle. */
 static void no_guide_stands_off_centre_in_a_corridor(void **state)
 {
@@ -686,6 +710,7 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_near_is_join_near_m,
 				       setup),
+		cmocka_unit_test_setup(a_guide_stands_in_a_doorway, setup),
 		cmocka_unit_test_setup(
 			approach_goal_joins_when_it_reaches_a_guide, setup),
 		cmocka_unit_test(every_transition_is_tested),
