@@ -356,6 +356,43 @@ static void move_around_side_follows_the_goal(void **state)
 		}
 }
 
+/* Rest (obp_table rows 12-14): it backs off for move_around_backoff_s
+ * (1 s), then turns on the spot for half a turn (1.35 s) to put the
+ * object behind, then walks straight at cruise. */
+static void rest_backs_off_turns_away_then_walks(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.15f, 0.128f, 0.45f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.45f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, -0.15f, 0.128f, 0.45f);
+	rig_at(&r, 0.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_REST);
+	wheels(-440, -440);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 1.1);
+	assert_true((r.hal.left_pwm == -350 && r.hal.right_pwm == 350) ||
+		    (r.hal.left_pwm == 350 && r.hal.right_pwm == -350));
+	rig_at(&r, 2.3);
+	assert_true(r.hal.left_pwm == -r.hal.right_pwm && r.hal.left_pwm != 0);
+	rig_at(&r, 2.5);
+	wheels(440, 440);
+}
+
+/* Entering Explore for Object (here: the object lost on the way to it)
+ * ends any wall following of before: it wanders (seek_follow_share 0),
+ * after its half turn. */
+static void explore_for_object_stops_following_a_wall(void **state)
+{
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_OBJECT);
+	r.fw.guide.walk.wall_side = 1;
+	rig_at(&r, 2.05);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+}
+
 /* A record out of range stops the wheels (and the shell stays green). */
 static void unknown_state_stops(void **state)
 {
@@ -567,6 +604,10 @@ int main(void)
 		cmocka_unit_test_setup(move_around_backs_off_then_circles,
 				       setup),
 		cmocka_unit_test_setup(move_around_side_is_drawn, setup),
+		cmocka_unit_test_setup(rest_backs_off_turns_away_then_walks,
+				       setup),
+		cmocka_unit_test_setup(explore_for_object_stops_following_a_wall,
+				       setup),
 		cmocka_unit_test_setup(move_around_side_follows_the_goal, setup),
 		cmocka_unit_test_setup(a_new_state_acts_at_once, setup),
 		cmocka_unit_test_setup(unknown_state_stops, setup),
