@@ -1,6 +1,9 @@
 # docs/experiments.md, the ablation table: each of issue #10's defaults
 # switched off alone (and the ones off by default switched on alone), on
-# exp2 with 8 robots, seeds 1-10. The default row is exp2.yaml's.
+# exp2 with 8 robots, seeds 1-10. The default row is exp2.yaml's. rest-on
+# is the default itself (resting went on after this file was written):
+# its runs are the default's, bit for bit; ablation-no-rest.yaml is the
+# resting row.
 scenarios: ../scenarios/exp2.yaml
 robots: [8]
 seeds: 1-10
