@@ -382,6 +382,27 @@ static void see_robot_before_object(float bearing_rad)
 			    0.45f);
 }
 
+/* A crowd is judged once the object covers rest_near_frac (0.5) of the
+ * view: at 64 of 128 px exactly, with two robots in front, it rests (row
+ * 12); at 63 px not yet. */
+static void crowd_judged_from_rest_near_frac(void **state)
+{
+	(void)state;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 32, 94); /* 63 px */
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_GREEN, 50, 55);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_GREEN, 70, 75);
+	r.fw.params.robot_diameter_m = 0.01f; /* both look near */
+	rig_step(&r, 0.05);
+	stays(OBP_APPROACH_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 32, 95); /* 64 px */
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_GREEN, 50, 55);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_GREEN, 70, 75);
+	rig_step(&r, 0.05);
+	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+}
+
 /* obp_table row 12 (the thesis's resting algorithm, §5.2.1): near the
  * object with rest_crowd_robots (2) robots already in front of it: rest.
  * One robot is no crowd. */
@@ -606,6 +627,8 @@ int main(void)
 		cmocka_unit_test_setup(search_ignores_goal, setup),
 		cmocka_unit_test_setup(by_default_three_robots_make_a_crowd,
 				       setup),
+		cmocka_unit_test_setup(crowd_judged_from_rest_near_frac,
+				       setup_on),
 		cmocka_unit_test_setup(approach_to_a_crowded_side_rests,
 				       setup_on),
 		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup_on),

@@ -128,6 +128,25 @@ static void robots_before_the_object(void **state)
 	assert_false(pc.robot_ahead);
 }
 
+/* Only the first blob_count blobs of a colour are blobs: a stale green
+ * entry past the count, right in front of Home and of the object, is
+ * neither a robot in the line of sight nor one before the object. */
+static void blobs_past_the_count_are_not_seen(void **state)
+{
+	(void)state;
+	fake_hal_add_target(&h, HAL_COLOUR_RED, 0.0f, 0.5f, 3.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.4f);
+	sense();
+	assert_true(pc.robot_in_line_of_sight);
+	assert_int_equal(pc.robots_before_object, 1);
+	h.frame.blob_count[HAL_COLOUR_GREEN] = 0; /* the entry stays */
+	sense();
+	assert_false(pc.robot_in_line_of_sight);
+	assert_int_equal(pc.robots_before_object, 0);
+	assert_false(pc.robot_ahead);
+}
+
 /* IR counts at or below ir_floor (30) are nothing; 4095 (and beyond) is
  * full activation; in between the log scale puts sqrt(30 x 4095) = 350
  * counts about half way. */
@@ -354,6 +373,7 @@ int main(void)
 		cmocka_unit_test_setup(nearest_guide_is_the_widest, setup),
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
 		cmocka_unit_test_setup(robots_before_the_object, setup),
+		cmocka_unit_test_setup(blobs_past_the_count_are_not_seen, setup),
 		cmocka_unit_test_setup(ir_activation_scale, setup),
 		cmocka_unit_test_setup(front_contact_edges, setup),
 		cmocka_unit_test_setup(object_reached_edge, setup),
