@@ -147,6 +147,24 @@ static void blobs_past_the_count_are_not_seen(void **state)
 	assert_false(pc.robot_ahead);
 }
 
+/* A robot must look nearer than the object to stand before it: as far
+ * exactly (here a robot as wide as the object, 20 px, over its span) is
+ * not before it; one pixel wider is. */
+static void a_robot_as_far_as_the_object_is_not_before_it(void **state)
+{
+	(void)state;
+	p.robot_diameter_m = p.object_diameter_m;
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 50, 69);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 74);
+	sense();
+	assert_int_equal(pc.robots_before_object, 0);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 50, 69);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 55, 75);
+	sense();
+	assert_int_equal(pc.robots_before_object, 1);
+}
+
 /* IR counts at or below ir_floor (30) are nothing; 4095 (and beyond) is
  * full activation; in between the log scale puts sqrt(30 x 4095) = 350
  * counts about half way. */
@@ -374,6 +392,8 @@ int main(void)
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
 		cmocka_unit_test_setup(robots_before_the_object, setup),
 		cmocka_unit_test_setup(blobs_past_the_count_are_not_seen, setup),
+		cmocka_unit_test_setup(
+			a_robot_as_far_as_the_object_is_not_before_it, setup),
 		cmocka_unit_test_setup(ir_activation_scale, setup),
 		cmocka_unit_test_setup(front_contact_edges, setup),
 		cmocka_unit_test_setup(object_reached_edge, setup),
