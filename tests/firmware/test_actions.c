@@ -51,7 +51,7 @@ static void search_walks_straight_at_cruise(void **state)
 {
 	(void)state;
 	rig_put_obp(&r, OBP_SEARCH_OBJECT);
-	rig_at(&r, 2.75);
+	rig_at(&r, (double)r.fw.params.search_turn_s); /* the look is over */
 	wheels(440, 440);
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
 }
@@ -330,6 +330,9 @@ static void move_around_side_follows_the_goal(void **state)
 		{ OBP_PUSH_OBJECT, 0.0, 111, 117, -1 },
 		{ OBP_CHECK_FOR_GOAL, 2.5 + 0.675, 61, 66, 1 },
 		{ OBP_CHECK_FOR_GOAL, 2.5 + 2.025, 61, 66, -1 },
+		/* Home dead ahead as the turn begins (the object between):
+		 * either way is as short; the left is taken. */
+		{ OBP_CHECK_FOR_GOAL, 1.0, 61, 66, 1 },
 	};
 	size_t c;
 	int i;

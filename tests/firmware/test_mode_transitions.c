@@ -105,6 +105,9 @@ static void guide_done_means_push(void **state)
 {
 	(void)state;
 	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	/* Whatever Push Mode was before (here: handed over to Guide Mode
+	 * by trail repair), it starts afresh. */
+	r.fw.obp.rec.state = OBP_TRAIL_LOST;
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.4f);
 	rig_step(&r, 0.05);
 	expect(MODE_GUIDE, MODE_EV_GUIDE_DONE, MODE_PUSH);
