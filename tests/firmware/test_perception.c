@@ -147,6 +147,27 @@ static void blobs_past_the_count_are_not_seen(void **state)
 	assert_false(pc.robot_ahead);
 }
 
+/* A frame may count more blobs of a colour than it holds (the widest
+ * HAL_CAMERA_MAX_BLOBS are kept): eight green ones far off to the side
+ * and a count of nine read the eight only, not the row after them (the
+ * orange one, in front of Home and of the object). */
+static void only_the_blobs_held_are_read(void **state)
+{
+	int i;
+
+	(void)state;
+	fake_hal_add_target(&h, HAL_COLOUR_RED, 0.0f, 0.5f, 3.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.75f);
+	for (i = 0; i < HAL_CAMERA_MAX_BLOBS; i++)
+		fake_hal_add_blob(&h, HAL_COLOUR_GREEN, (uint16_t)(2 * i),
+				  (uint16_t)(2 * i));
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 52, 77); /* as near as 0.6 m */
+	h.frame.blob_count[HAL_COLOUR_GREEN] = HAL_CAMERA_MAX_BLOBS + 1;
+	sense();
+	assert_false(pc.robot_in_line_of_sight);
+	assert_int_equal(pc.robots_before_object, 0);
+}
+
 /* A robot must look nearer than the object to stand before it: as far
  * exactly (here a robot as wide as the object, 20 px, over its span) is
  * not before it; one pixel wider is. */
@@ -392,6 +413,7 @@ int main(void)
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
 		cmocka_unit_test_setup(robots_before_the_object, setup),
 		cmocka_unit_test_setup(blobs_past_the_count_are_not_seen, setup),
+		cmocka_unit_test_setup(only_the_blobs_held_are_read, setup),
 		cmocka_unit_test_setup(
 			a_robot_as_far_as_the_object_is_not_before_it, setup),
 		cmocka_unit_test_setup(ir_activation_scale, setup),
