@@ -89,6 +89,14 @@ int motion_near_wall_side(const struct fw_params *p, const struct percept *pc);
  * flank: its 43- or 77-degree IR at MOTION_TOUCH_ACTIVATION or more. */
 int motion_side_touching(const struct percept *pc, int side);
 
+/*
+ * With params.face_first, a target cut off by the image's edge may be right
+ * beside the robot: turn on the spot toward it and return 1 (the caller
+ * drives no further this tick); otherwise return 0 and touch nothing.
+ */
+int motion_face_cut_off(const struct fw_params *p,
+			const struct percept_target *t, struct fw_command *cmd);
+
 /* The IR activation of a touch, about 2 cm (2000 counts). */
 #define MOTION_TOUCH_ACTIVATION 0.8f
 

@@ -207,11 +207,8 @@ static void approach_object_act(void *c, const struct fsm_io *io)
 		return;
 	}
 	/* As Push Mode's approach: face an object cut off by the edge. */
-	if (io->p->face_first && pc->object.at_edge) {
-		motion_turn(pc->object.bearing_rad >= 0.0f ? 1 : -1,
-			    io->p->turn_pwm, io->cmd);
+	if (motion_face_cut_off(io->p, &pc->object, io->cmd))
 		return;
-	}
 	/* Unlike Push Mode's approach this one keeps its speed: an explorer
 	 * only needs to reach the object, and slowing it down too cost exp2
 	 * three of five runs (docs/firmware.md). */

@@ -186,6 +186,15 @@ int motion_side_touching(const struct percept *pc, int side)
 	       pc->ir[b] >= MOTION_TOUCH_ACTIVATION;
 }
 
+int motion_face_cut_off(const struct fw_params *p,
+			const struct percept_target *t, struct fw_command *cmd)
+{
+	if (!p->face_first || !t->visible || !t->at_edge)
+		return 0;
+	motion_turn(t->bearing_rad >= 0.0f ? 1 : -1, p->turn_pwm, cmd);
+	return 1;
+}
+
 void motion_turn(int dir, int16_t pwm, struct fw_command *cmd)
 {
 	int16_t v = dir >= 0 ? pwm : (int16_t)-pwm;

@@ -196,11 +196,8 @@ static void approach_act(void *c, const struct fsm_io *io)
 	/* Cut off by the image's edge it may be right beside the robot:
 	 * face it before driving, or avoidance (seeing it small) would
 	 * circle the robot round it for ever. */
-	if (io->p->face_first && pc->object.at_edge) {
-		motion_turn(pc->object.bearing_rad >= 0.0f ? 1 : -1,
-			    io->p->turn_pwm, io->cmd);
+	if (motion_face_cut_off(io->p, &pc->object, io->cmd))
 		return;
-	}
 	/* Far off, avoid what is in the way; close, the object is what the
 	 * IR sees, so stop avoiding it, and slow down: a robot arriving from
 	 * the goal's side must not shove it. */
