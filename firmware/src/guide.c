@@ -98,12 +98,13 @@ static void leave_entry(struct guide_ctx *ctx, const struct fsm_io *io)
 
 /* With chance share, walk along a wall (either side) rather than wander,
  * for at most follow_max_s. */
-static void maybe_follow_wall(struct guide_ctx *ctx, const struct fsm_io *io,
+static void maybe_follow_wall(struct guide_ctx *ctx, struct fw_rng *rng,
+			      const struct fw_params *p, double now_s,
 			      float share)
 {
-	if (fw_rng_range(io->rng, 0.0f, 1.0f) < share) {
-		ctx->walk.wall_side = fw_rng_sign(io->rng);
-		ctx->follow_end_s = io->pc->now_s + (double)io->p->follow_max_s;
+	if (fw_rng_range(rng, 0.0f, 1.0f) < share) {
+		ctx->walk.wall_side = fw_rng_sign(rng);
+		ctx->follow_end_s = now_s + (double)p->follow_max_s;
 	}
 }
 
@@ -114,7 +115,8 @@ static void explore_entry(void *c, const struct fsm_io *io)
 	leave_entry(ctx, io);
 	/* Drawn only when on, so that off, every run is as before. */
 	if (io->p->seek_follow_share > 0.0f)
-		maybe_follow_wall(ctx, io, io->p->seek_follow_share);
+		maybe_follow_wall(ctx, io->rng, io->p, io->pc->now_s,
+				  io->p->seek_follow_share);
 }
 
 /* Some explorers walking back from the object follow a wall. */
@@ -123,7 +125,8 @@ static void explore_goal_entry(void *c, const struct fsm_io *io)
 	struct guide_ctx *ctx = c;
 
 	leave_entry(ctx, io);
-	maybe_follow_wall(ctx, io, io->p->follow_share);
+	maybe_follow_wall(ctx, io->rng, io->p, io->pc->now_s,
+			  io->p->follow_share);
 }
 
 /* Along the wall chosen on entry (after the half turn away from the
@@ -437,11 +440,8 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 	ctx->walk.wall_side = 0;
-	if (p->seek_follow_share > 0.0f &&
-	    fw_rng_range(rng, 0.0f, 1.0f) < p->seek_follow_share) {
-		ctx->walk.wall_side = fw_rng_sign(rng);
-		ctx->follow_end_s = now_s + (double)p->follow_max_s;
-	}
+	if (p->seek_follow_share > 0.0f)
+		maybe_follow_wall(ctx, rng, p, now_s, p->seek_follow_share);
 }
 
 void guide_start_at_object(struct guide_ctx *ctx, double now_s)
