@@ -105,4 +105,7 @@ void motion_turn(int dir, int16_t pwm, struct fw_command *cmd);
 
 void motion_stop(struct fw_command *cmd);
 
+/* Both wheels back at pwm: straight backwards. */
+void motion_reverse(int16_t pwm, struct fw_command *cmd);
+
 #endif /* FW_MOTION_H */

@@ -209,3 +209,9 @@ void motion_stop(struct fw_command *cmd)
 	cmd->left_pwm = 0;
 	cmd->right_pwm = 0;
 }
+
+void motion_reverse(int16_t pwm, struct fw_command *cmd)
+{
+	cmd->left_pwm = (int16_t)-pwm;
+	cmd->right_pwm = (int16_t)-pwm;
+}

@@ -105,8 +105,7 @@ static void look_for_object(const struct obp_ctx *ctx, const struct fsm_io *io)
 	int dir = ctx->object_bearing >= 0.0f ? 1 : -1;
 
 	if (motion_side_touching(io->pc, dir)) {
-		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
-		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
+		motion_reverse(io->p->cruise_pwm, io->cmd);
 		return;
 	}
 	motion_turn(dir, io->p->turn_pwm, io->cmd);
@@ -232,8 +231,7 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 static void check_act(void *c, const struct fsm_io *io)
 {
 	if (in_state(c, io) < (double)io->p->check_backoff_s) {
-		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
-		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
+		motion_reverse(io->p->cruise_pwm, io->cmd);
 		return;
 	}
 	motion_turn(1, io->p->turn_pwm, io->cmd);
@@ -321,8 +319,7 @@ static void move_around_act(void *c, const struct fsm_io *io)
 	/* Back off first, then circle at a distance: sliding along the
 	 * object would push it from the wrong side. */
 	if (in_state(ctx, io) < (double)p->move_around_backoff_s) {
-		io->cmd->left_pwm = (int16_t)-p->cruise_pwm;
-		io->cmd->right_pwm = (int16_t)-p->cruise_pwm;
+		motion_reverse(p->cruise_pwm, io->cmd);
 		return;
 	}
 	if (!pc->object.visible) {
@@ -369,8 +366,7 @@ static void rest_act(void *c, const struct fsm_io *io)
 	struct obp_ctx *ctx = c;
 
 	if (in_state(ctx, io) < (double)io->p->move_around_backoff_s) {
-		io->cmd->left_pwm = (int16_t)-io->p->cruise_pwm;
-		io->cmd->right_pwm = (int16_t)-io->p->cruise_pwm;
+		motion_reverse(io->p->cruise_pwm, io->cmd);
 		return;
 	}
 	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
