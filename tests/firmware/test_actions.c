@@ -333,6 +333,9 @@ static void move_around_side_follows_the_goal(void **state)
 		/* Home dead ahead as the turn begins (the object between):
 		 * either way is as short; the left is taken. */
 		{ OBP_CHECK_FOR_GOAL, 1.0, 61, 66, 1 },
+		/* Home a little left just before the turn ends (almost a
+		 * whole turn): just left of the object, as at the start. */
+		{ OBP_CHECK_FOR_GOAL, 2.5 + 2.69, 40, 45, 1 },
 	};
 	size_t c;
 	int i;
