@@ -2,10 +2,13 @@
  * sensor_bus.c - the simulator-to-robot sensor link over LCM (sensor_bus.h,
  * docs/lcm.md).
  *
- * One lcm_t carries every robot's channel; each robot's HAL subscribes to
- * its own channel only. LCM keeps a hash map from channel name to its
+ * Each robot's HAL subscribes to its own channel only, on one of the bus's
+ * lcm_t instances. LCM keeps a hash map from channel name to its
  * subscribers, so handing one message over costs the same for 16 robots as
- * for 1024: delivery is O(messages).
+ * for 1024: delivery is O(messages). LCM finds a channel's subscribers by
+ * matching it against every subscription of its lcm_t, so with memq:// the
+ * robots are spread over instances of ROBOTS_PER_LCM each: set-up grows
+ * with robots * ROBOTS_PER_LCM, not robots^2.
  */
 #include <errno.h>
 #include <math.h>
@@ -36,10 +39,16 @@ int lcm_dispatch_handlers(lcm_t *lcm, lcm_recv_buf_t *buf, const char *channel);
 #define CHANNEL_MAX 40
 #define ERROR_MAX 256
 
+/* memq:// robots per lcm_t: few enough that matching channels against
+ * subscriptions stays cheap, many enough that 4096 robots take 64
+ * instances (two descriptors each). */
+#define ROBOTS_PER_LCM 64
+
 /* One robot's end of the bus: its channel, subscription and HAL. */
 struct bus_port {
 	struct sensor_bus *bus;
 	struct hal hal;
+	lcm_t *lcm; /* the instance the subscription is on */
 	lcm_subscription_t *subscription;
 	char channel[CHANNEL_MAX];
 };
@@ -53,7 +62,8 @@ struct bus_letter {
 };
 
 struct sensor_bus {
-	lcm_t *lcm;
+	lcm_t **lcms; /* memq://: one per ROBOTS_PER_LCM robots; else one */
+	size_t lcm_count;
 	lcm_eventlog_t *log; /* NULL without --lcm-log */
 	struct sim_clock clock;
 	struct sim_actuators act;
@@ -172,6 +182,7 @@ static int open_ports(struct sensor_bus *bus, char *err, size_t len)
 		struct bus_port *port = &bus->ports[i];
 
 		port->bus = bus;
+		port->lcm = bus->lcms[i / ROBOTS_PER_LCM % bus->lcm_count];
 		sim_hal_init(&port->hal, i, &bus->clock, &bus->act);
 		if (sensor_bus_channel(i, port->channel,
 				       sizeof(port->channel)) != 0) {
@@ -179,7 +190,7 @@ static int open_ports(struct sensor_bus *bus, char *err, size_t len)
 				 i);
 			return -1;
 		}
-		port->subscription = lcm_subscribe(bus->lcm, port->channel,
+		port->subscription = lcm_subscribe(port->lcm, port->channel,
 						   on_sensors, port);
 		if (port->subscription == NULL) {
 			snprintf(err, len, "cannot subscribe to LCM channel %s",
@@ -197,27 +208,27 @@ static int open_ports(struct sensor_bus *bus, char *err, size_t len)
 /* Hand one in-process message to its channel's subscribers through LCM's
  * dispatch, as a provider does on receipt. 0, or -1 when the channel has
  * no subscriber with room (never for the bus's own channels). */
-static int dispatch(struct sensor_bus *bus, const char *channel,
-		    const void *data, size_t size, int64_t utime)
+static int dispatch(const struct bus_port *port, const void *data, size_t size,
+		    int64_t utime)
 {
 	lcm_recv_buf_t rbuf;
 
-	if (!lcm_try_enqueue_message(bus->lcm, channel))
+	if (!lcm_try_enqueue_message(port->lcm, port->channel))
 		return -1;
 	rbuf.data = (void *)data; /* LCM's type has no const; handlers read */
 	rbuf.data_size = (uint32_t)size;
 	rbuf.recv_utime = utime;
-	rbuf.lcm = bus->lcm;
-	lcm_dispatch_handlers(bus->lcm, &rbuf, channel);
+	rbuf.lcm = port->lcm;
+	lcm_dispatch_handlers(port->lcm, &rbuf, port->channel);
 	return 0;
 }
 
 /*
  * LCM finds a channel's subscribers the first time a message is published
- * on it, by matching the channel against every subscription: robots^2
- * matches in all (0.2-0.3 s for 1024 robots), after which every lookup
- * is a hash. Send one empty message per channel now so that cost is paid
- * here and not in the first simulated step.
+ * on it, by matching the channel against every subscription of its lcm_t
+ * (at most ROBOTS_PER_LCM), after which every lookup is a hash. Send one
+ * empty message per channel now so that cost is paid here and not in the
+ * first simulated step.
  */
 static int prime_channels(struct sensor_bus *bus, char *err, size_t len)
 {
@@ -228,13 +239,36 @@ static int prime_channels(struct sensor_bus *bus, char *err, size_t len)
 		return 0;
 	bus->priming = true;
 	for (sent = 0; sent < bus->robot_count; sent++)
-		if (dispatch(bus, bus->ports[sent].channel, &nothing, 0, 0) !=
-		    0)
+		if (dispatch(&bus->ports[sent], &nothing, 0, 0) != 0)
 			break;
 	bus->priming = false;
 	if (sent < bus->robot_count) {
 		snprintf(err, len, "sensor bus: LCM failed to set up channels");
 		return -1;
+	}
+	return 0;
+}
+
+/* The bus's lcm_t instances, each pollable (see lcm_pollable()). */
+static int open_lcms(struct sensor_bus *bus, const char *url, char *err,
+		     size_t len)
+{
+	size_t i;
+
+	for (i = 0; i < bus->lcm_count; i++) {
+		bus->lcms[i] = lcm_create(url);
+		if (bus->lcms[i] == NULL) {
+			snprintf(err, len,
+				 "sensor bus: LCM cannot open \"%s\" (unknown provider or bad address)",
+				 url);
+			return -1;
+		}
+		if (!lcm_pollable(bus->lcms[i])) {
+			snprintf(err, len,
+				 "sensor bus: LCM at \"%s\" opened without a usable connection",
+				 url);
+			return -1;
+		}
 	}
 	return 0;
 }
@@ -295,19 +329,14 @@ struct sensor_bus *sensor_bus_create(
 	}
 
 	bus->memq = strncmp(url, "memq://", strlen("memq://")) == 0;
-	bus->lcm = lcm_create(url);
-	if (bus->lcm == NULL) {
-		snprintf(err, len,
-			 "sensor bus: LCM cannot open \"%s\" (unknown provider or bad address)",
-			 url);
+	bus->lcm_count = bus->memq ? (robot_count + ROBOTS_PER_LCM - 1) /
+					     ROBOTS_PER_LCM :
+				     1;
+	bus->lcms = calloc(bus->lcm_count, sizeof(*bus->lcms));
+	if (bus->lcms == NULL)
+		goto fail_alloc;
+	if (open_lcms(bus, url, err, len) != 0)
 		goto fail;
-	}
-	if (!lcm_pollable(bus->lcm)) {
-		snprintf(err, len,
-			 "sensor bus: LCM at \"%s\" opened without a usable connection",
-			 url);
-		goto fail;
-	}
 	if (open_ports(bus, err, len) != 0)
 		goto fail;
 	if (prime_channels(bus, err, len) != 0)
@@ -324,12 +353,16 @@ fail:
 
 void sensor_bus_destroy(struct sensor_bus *bus)
 {
+	size_t i;
+
 	if (bus == NULL)
 		return;
 	/* lcm_destroy() ends every subscription and drops undelivered
 	 * messages. */
-	if (bus->lcm != NULL)
-		lcm_destroy(bus->lcm);
+	for (i = 0; bus->lcms != NULL && i < bus->lcm_count; i++)
+		if (bus->lcms[i] != NULL)
+			lcm_destroy(bus->lcms[i]);
+	free(bus->lcms);
 	if (bus->log != NULL)
 		lcm_eventlog_destroy(bus->log);
 	free(bus->wire);
@@ -463,7 +496,7 @@ int sensor_bus_publish(struct sensor_bus *bus, size_t robot,
 		l->size = (size_t)size;
 		l->utime = utime;
 		bus->outbox_len += (size_t)size;
-	} else if (lcm_publish(bus->lcm, port->channel, wire,
+	} else if (lcm_publish(port->lcm, port->channel, wire,
 			       (unsigned int)size) < 0) {
 		set_error(bus, "publish: LCM refused a message on %s",
 			  port->channel);
@@ -489,8 +522,8 @@ static int deliver_letters(struct sensor_bus *bus)
 	for (i = 0; i < bus->letter_count; i++) {
 		const struct bus_letter *l = &bus->letters[i];
 
-		if (dispatch(bus, bus->ports[l->robot].channel,
-			     bus->outbox + l->offset, l->size, l->utime) != 0)
+		if (dispatch(&bus->ports[l->robot], bus->outbox + l->offset,
+			     l->size, l->utime) != 0)
 			rc = -1;
 	}
 	bus->letter_count = 0;
@@ -498,32 +531,41 @@ static int deliver_letters(struct sensor_bus *bus)
 	return rc;
 }
 
-int sensor_bus_deliver(struct sensor_bus *bus)
+/* Other providers: everything that has arrived, never waiting. */
+static int handle_arrived(struct sensor_bus *bus)
 {
+	lcm_t *lcm = bus->lcms[0];
 	int status;
 
-	if (bus == NULL)
-		return -1;
-	bus->error[0] = '\0';
-	bus->delivered = 0;
-	bus->deliver_failed = false;
-	if (bus->memq && deliver_letters(bus) != 0) {
-		set_error(bus,
-			  "deliver: LCM found no subscriber for a message");
-		return -1;
-	}
-	/* Then handle whatever else is there, never waiting: all of it for
-	 * other providers, nothing (one poll) for memq://. */
-	if (!lcm_pollable(bus->lcm)) {
+	if (!lcm_pollable(lcm)) {
 		set_error(bus, "deliver: LCM lost its connection");
 		return -1;
 	}
-	while ((status = lcm_handle_timeout(bus->lcm, 0)) > 0)
+	while ((status = lcm_handle_timeout(lcm, 0)) > 0)
 		;
 	if (status < 0) {
 		set_error(bus, "deliver: LCM failed while handling messages");
 		return -1;
 	}
+	return 0;
+}
+
+int sensor_bus_deliver(struct sensor_bus *bus)
+{
+	if (bus == NULL)
+		return -1;
+	bus->error[0] = '\0';
+	bus->delivered = 0;
+	bus->deliver_failed = false;
+	/* memq://: the bus is the only publisher on its private instances,
+	 * so its letters are all there is. */
+	if (bus->memq && deliver_letters(bus) != 0) {
+		set_error(bus,
+			  "deliver: LCM found no subscriber for a message");
+		return -1;
+	}
+	if (!bus->memq && handle_arrived(bus) != 0)
+		return -1;
 	if (bus->deliver_failed)
 		return -1;
 	return bus->delivered;

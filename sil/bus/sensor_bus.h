@@ -64,8 +64,10 @@ struct sensor_bus;
  * Details (docs/lcm.md): *act is copied; act, or any callback in it, may be
  * NULL, which makes that command a no-op. robot_count >= 1 and tick_s > 0.
  * The lockstep guarantee (deliver hands over everything published) holds
- * for memq:// only. Set-up costs 0.2-0.3 s at 1024 robots (LCM resolves
- * every channel against every subscription once, here). The bus is used by
+ * for memq:// only. With memq:// the robots are spread over one lcm_t per
+ * 64, so set-up (LCM resolves each channel against its instance's
+ * subscriptions once, here) grows linearly with the robots; other URLs use
+ * one lcm_t. The bus is used by
  * one thread at a time; between deliveries, different robots' HALs may be
  * used on different threads at once (each HAL by one thread), provided the
  * actuator callbacks allow it.

@@ -210,6 +210,38 @@ static void test_channels_are_per_robot(void **state)
 	sensor_bus_destroy(bus);
 }
 
+/* Past 64 robots the bus spreads them over several LCM instances: robots
+ * on either side of each boundary still get their own frames only. */
+static void test_channels_are_per_robot_in_a_crowd(void **state)
+{
+	enum { CROWD = 200 };
+	struct sensor_bus *bus = open_bus(CROWD);
+	struct sensor_sample s;
+	uint16_t ir[HAL_IR_COUNT];
+	size_t i;
+
+	(void)state;
+	/* Every robot but 1, 4, ..., 199 (67 of them), last robot first. */
+	for (i = CROWD; i-- > 0;)
+		if (i % 3 != 1) {
+			s = make_sample((int)i, 0, NULL);
+			assert_int_equal(sensor_bus_publish(bus, i, &s), 0);
+		}
+	assert_int_equal(sensor_bus_deliver(bus), 133);
+	for (i = 0; i < CROWD; i++) {
+		hal_t *hal = sensor_bus_hal(bus, i);
+
+		if (i % 3 == 1) {
+			assert_int_equal(hal_ir_read(hal, ir), HAL_ERR_STALE);
+			continue;
+		}
+		s = make_sample((int)i, 0, NULL);
+		assert_int_equal(hal_ir_read(hal, ir), HAL_OK);
+		assert_memory_equal(ir, s.ir, sizeof(ir));
+	}
+	sensor_bus_destroy(bus);
+}
+
 static void test_stale_reads(void **state)
 {
 	static const uint16_t zero_ir[HAL_IR_COUNT];
@@ -410,6 +442,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_round_trip),
 		cmocka_unit_test(test_channels_are_per_robot),
+		cmocka_unit_test(test_channels_are_per_robot_in_a_crowd),
 		cmocka_unit_test(test_stale_reads),
 		cmocka_unit_test(test_camera_keeps_newest_frame),
 		cmocka_unit_test(test_every_queued_frame_arrives),
