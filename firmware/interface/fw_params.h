@@ -106,6 +106,9 @@ struct fw_params {
 	float guide_centred_frac;     /* a guide stands only where the corridor
 				      correction is below this share of
 				      corridor_centre_rad */
+	float guide_walk_s;           /* a would-be guide stands only after
+				      approaching the goal this long, so not
+				      in the corner it turned; 0 = at once */
 
 	/* Issue #10: each behaviour switched off by 0 (the thesis's
 	 * controller); docs/firmware.md, "Crowds, resting and repair". */

@@ -289,6 +289,10 @@ static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 	if (io->p->join_when_goal_near && io->p->join_near_m > 0.0f &&
 	    trail_reaches_here(io->p, pc))
 		return GUIDE_EV_GOAL_NEAR;
+	/* An explorer that follows a wall back sees the goal first from the
+	 * turn's outer corner; standing there draws the object into it. */
+	if (in_state(ctx, io) < (double)io->p->guide_walk_s)
+		return FSM_NO_EVENT;
 	return placed(io->p, pc) ? GUIDE_EV_PLACED : FSM_NO_EVENT;
 }
 

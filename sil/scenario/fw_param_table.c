@@ -77,6 +77,7 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(guide_wall_clearance_m, 0),
 	METRES(door_stand_m, 0),
 	ROW(guide_centred_frac, FW_PARAM_FLOAT, 0, 100, 0, ""),
+	SECONDS(guide_walk_s, 0),
 	SECONDS(rest_s, 0),
 	ROW(rest_crowd_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
 	SHARE(rest_near_frac, 0),

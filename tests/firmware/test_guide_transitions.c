@@ -433,6 +433,32 @@ static void a_guide_stands_in_a_doorway(void **state)
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
+/* guide_walk_s (4 s here): a robot that sees the goal within its spacing
+ * from where it entered the approach does not stand for 4 s; at 4 s it
+ * does (row 11). Off (0), it stands on the first tick. */
+static void a_guide_walks_before_it_stands(void **state)
+{
+	double entered;
+
+	(void)state;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_at(3.0f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	entered = r.hal.time_s;
+	r.fw.params.guide_walk_s = 4.0f;
+	rig_run(&r, 3.9);
+	rig_at(&r, entered + 3.95);
+	stays(GUIDE_APPROACH_GOAL);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+	/* Walking on toward the goal, not standing still. */
+	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm > 0);
+	rig_at(&r, entered + 4.0);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
 /* In a corridor a guide stands only near its middle. */
 static void no_guide_stands_off_centre_in_a_corridor(void **state)
 {
@@ -695,6 +721,7 @@ int main(void)
 		cmocka_unit_test_setup(no_guide_stands_by_a_wall, setup),
 		cmocka_unit_test_setup(no_guide_stands_off_centre_in_a_corridor,
 				       setup),
+		cmocka_unit_test_setup(a_guide_walks_before_it_stands, setup),
 		cmocka_unit_test_setup(light_and_turn_sees_object, setup),
 		cmocka_unit_test_setup(follow_loses_object, setup),
 		cmocka_unit_test_setup(follow_object_arrives, setup),
