@@ -1,6 +1,6 @@
 # docs/experiments.md, maps nobody tuned for: 30 generated maps (seeds
 # 301-306 of each family, made by campaigns/make-maps.sh first), 8 and
-# 16 robots, the default firmware.
+# 16 robots, seeds 1-5, the default firmware.
 #   campaigns/make-maps.sh && ./sil_campaign run campaigns/generated.yaml --out results/generated
 scenarios:
   - maps/corridor-s301.yaml
@@ -34,4 +34,4 @@ scenarios:
   - maps/home-obstacles-s305.yaml
   - maps/home-obstacles-s306.yaml
 robots: [8, 16]
-seeds: [1]
+seeds: 1-5
