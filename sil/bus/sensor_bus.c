@@ -182,7 +182,7 @@ static int open_ports(struct sensor_bus *bus, char *err, size_t len)
 		struct bus_port *port = &bus->ports[i];
 
 		port->bus = bus;
-		port->lcm = bus->lcms[i / ROBOTS_PER_LCM % bus->lcm_count];
+		port->lcm = bus->lcms[bus->memq ? i / ROBOTS_PER_LCM : 0];
 		sim_hal_init(&port->hal, i, &bus->clock, &bus->act);
 		if (sensor_bus_channel(i, port->channel,
 				       sizeof(port->channel)) != 0) {
