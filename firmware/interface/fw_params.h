@@ -129,10 +129,16 @@ struct fw_params {
 	uint8_t abandon_max;       /* after this many abandons in a row a
 				     would-be guide stands anyway; 0 = always
 				     abandon (thesis) */
-	uint8_t keep_goal;         /* 1: a circling pusher that sees the goal
+	float check_unsure_robot_m; /* a check turn that saw no goal but a
+				     robot this near, on the far side from
+				     the object, is inconclusive: the robot
+				     may hide the goal; 0 = never */
+	uint8_t check_unsure_max;   /* ... at most this many after coming
+				     to the object, then push anyway */
+	uint8_t keep_goal;          /* 1: a circling pusher that sees the goal
 				     slip behind the object approaches there
 				     at once; 0 = circle the drawn time */
-	float push_wall_m;         /* a pusher with a wall this near on one
+	float push_wall_m;          /* a pusher with a wall this near on one
 				     side (90-degree sonar) ... */
 	float push_wall_offset_rad; /* ... aims this far off the object's
 				     centre toward it, so the push slides

@@ -37,6 +37,7 @@ struct percept {
 	struct percept_target object; /* the span of every blue blob */
 	struct percept_target guide;  /* the nearest (widest) orange blob */
 	struct percept_target goal;   /* Home if in view, else that guide */
+	struct percept_target robot;  /* the nearest (widest) green blob */
 	uint8_t goal_is_home;
 	uint8_t robot_seen;             /* any green blob */
 	uint8_t robot_in_line_of_sight; /* a green blob over the goal, nearer */

@@ -96,6 +96,8 @@ struct fw_params fw_params_default(void)
 	p.abandon_max = 0;
 	p.abandon_wait_s = 20.0f;
 	p.keep_goal = 1;
+	p.check_unsure_robot_m = 1.5f;
+	p.check_unsure_max = 1;
 	p.push_wall_m = 0.0f;
 	p.seek_follow_share = 0.0f;
 	p.follow_max_s = 0.0f;

@@ -40,6 +40,7 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_CROWDED] = "crowded",
 	[OBP_EV_TRAIL_LOST] = "trail-lost",
 	[OBP_EV_GOAL_HIDDEN] = "goal-hidden",
+	[OBP_EV_GOAL_UNSURE] = "goal-unsure",
 };
 
 /* docs/firmware.md, "Push Mode": one row a line, as
@@ -63,6 +64,7 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_REST, OBP_EV_TIMEOUT, OBP_SEARCH_OBJECT },
 	{ OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST },
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT },
+	{ OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSURE, OBP_APPROACH_OBJECT },
 };
 /* clang-format on */
 
@@ -117,6 +119,7 @@ static void search_entry(void *c, const struct fsm_io *io)
 {
 	struct obp_ctx *ctx = c;
 
+	ctx->checks_here = 0;
 	motion_walk_reset(&ctx->walk, io->rng, io->p, io->pc->now_s);
 }
 
@@ -222,7 +225,23 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	if (io->p->trail_repair_s > 0.0f &&
 	    io->pc->now_s - ctx->goal_seen_s > ctx->repair_after_s)
 		return OBP_EV_TRAIL_LOST;
+	/* A robot behind may be what hid the goal: this may be the goal's
+	 * side. Just arrived, drive back and look again, a few times, then
+	 * push; once pushing here, a check without the goal is final. */
+	if (io->p->check_unsure_robot_m > 0.0f &&
+	    ctx->robot_behind_s >= ctx->rec.entered_s &&
+	    ctx->checks_here <= io->p->check_unsure_max)
+		return OBP_EV_GOAL_UNSURE;
 	return OBP_EV_GOAL_OCCLUDED;
+}
+
+static void check_entry(void *c, const struct fsm_io *io)
+{
+	struct obp_ctx *ctx = c;
+
+	(void)io;
+	if (ctx->checks_here < UINT8_MAX)
+		ctx->checks_here++;
 }
 
 /* Back off first (check_backoff_s), then a full turn: from farther off
@@ -286,6 +305,7 @@ static void move_around_entry(void *c, const struct fsm_io *io)
 {
 	struct obp_ctx *ctx = c;
 
+	ctx->checks_here = 0;
 	ctx->state_limit_s = fw_rng_range(io->rng, io->p->move_around_min_s,
 					  io->p->move_around_max_s);
 	ctx->circle_dir = fw_rng_sign(io->rng);
@@ -345,6 +365,7 @@ static void rest_entry(void *c, const struct fsm_io *io)
 	const struct fw_params *p = io->p;
 	double now_s = io->pc->now_s;
 
+	ctx->checks_here = 0;
 	ctx->state_limit_s = fw_rng_range(io->rng, p->rest_s, 2.0f * p->rest_s);
 	motion_walk_reset(&ctx->walk, io->rng, p, now_s);
 	/* After backing off, a half turn puts the object behind. */
@@ -392,6 +413,7 @@ static const struct fsm_state obp_states[] = {
 	},
 	[OBP_CHECK_FOR_GOAL] = {
 		.name = "push/check-for-goal",
+		.on_entry = check_entry,
 		.pick_event = check_event,
 		.act = check_act,
 	},
@@ -430,6 +452,38 @@ const struct fsm_table obp_table = {
 	OBP_STATE_COUNT, obp_event_names, OBP_EVENT_COUNT,
 };
 
+/* How far the check turn has turned since it began, facing the object
+ * (it turns at a full turn per scan_duration_s); 0 while backing off. */
+static double check_turned_rad(const struct obp_ctx *ctx,
+			       const struct fw_params *p, double now_s)
+{
+	double turned = fsm_time_in_state(&ctx->rec, now_s) -
+			(double)p->check_backoff_s;
+
+	if (turned < 0.0)
+		turned = 0.0;
+	return FW_TWO_PI * turned / (double)p->scan_duration_s;
+}
+
+/* In a check turn, a robot near enough to hide the goal, on the far
+ * side from the object (more than a quarter turn from it): if the goal
+ * is behind that robot, this is the goal's side of the object. */
+static int robot_behind(const struct obp_ctx *ctx, const struct fw_params *p,
+			const struct percept *pc)
+{
+	double turned;
+
+	if (ctx->rec.state != OBP_CHECK_FOR_GOAL || !pc->robot.visible ||
+	    !(pc->robot.distance_m < p->check_unsure_robot_m))
+		return 0;
+	turned = fsm_time_in_state(&ctx->rec, pc->now_s) -
+		 (double)p->check_backoff_s;
+	if (turned <= 0.0)
+		return 0;
+	return cos(check_turned_rad(ctx, p, pc->now_s) +
+		   (double)pc->robot.bearing_rad) < 0.0;
+}
+
 /*
  * Which side of the object the goal in view lies, seen from the robot:
  * +1 left, -1 right, 0 unknown. Circling that way (keeping the object on
@@ -444,12 +498,7 @@ static int8_t goal_side_of_object(const struct obp_ctx *ctx,
 	double a;
 
 	if (ctx->rec.state == OBP_CHECK_FOR_GOAL) {
-		double turned = fsm_time_in_state(&ctx->rec, pc->now_s) -
-				(double)p->check_backoff_s;
-
-		if (turned < 0.0)
-			turned = 0.0;
-		a = FW_TWO_PI * turned / (double)p->scan_duration_s +
+		a = check_turned_rad(ctx, p, pc->now_s) +
 		    (double)pc->goal.bearing_rad;
 	} else if (pc->object.visible) {
 		a = (double)pc->goal.bearing_rad -
@@ -480,6 +529,8 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	ctx->object_bearing = 0.0f;
 	ctx->circle_dir = 1;
 	ctx->goal_side = 0;
+	ctx->robot_behind_s = -1.0;
+	ctx->checks_here = 0;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 
@@ -499,6 +550,8 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 		if (goal_by_object(pc))
 			ctx->goal_by_object_s = pc->now_s;
 	}
+	if (robot_behind(ctx, p, pc))
+		ctx->robot_behind_s = pc->now_s;
 	fsm_step(&obp_table, &ctx->rec, ctx, &io);
 	if (ctx->rec.state == OBP_TRAIL_LOST)
 		return OBP_REPAIR_TRAIL;

@@ -199,7 +199,12 @@ void percept_update(struct percept *pc, const struct fw_params *p,
 		fill_target(&pc->guide, frame,
 			    &frame->blobs[HAL_COLOUR_ORANGE][b],
 			    p->robot_diameter_m);
-	pc->robot_seen = frame->blob_count[HAL_COLOUR_GREEN] > 0;
+	b = widest_blob(frame, HAL_COLOUR_GREEN);
+	if (b >= 0)
+		fill_target(&pc->robot, frame,
+			    &frame->blobs[HAL_COLOUR_GREEN][b],
+			    p->robot_diameter_m);
+	pc->robot_seen = pc->robot.visible;
 
 	if (pc->home.visible) {
 		pc->goal = pc->home;

@@ -86,6 +86,8 @@ const struct fw_param_desc fw_param_table[] = {
 	ROW(abandon_max, FW_PARAM_UINT8, 0, 255, 0, ""),
 	SECONDS(abandon_wait_s, 0),
 	SWITCH(keep_goal),
+	METRES(check_unsure_robot_m, 0),
+	ROW(check_unsure_max, FW_PARAM_UINT8, 0, 255, 0, " checks"),
 	METRES(push_wall_m, 0),
 	RADIANS(push_wall_offset_rad),
 };
@@ -219,15 +221,16 @@ static struct fw_params thesis_params(void)
 	p.join_when_goal_near = 0;       /* a near goal is approached */
 	p.guide_wall_clearance_m = 0.0f; /* guides stand anywhere */
 	/* Issue #10's additions, off (docs/firmware.md). */
-	p.goal_beside_hidden = 0; /* any of the goal seen counts */
-	p.check_backoff_s = 0.0f; /* look for the goal at the object */
-	p.circle_to_goal = 0;     /* circle either way */
-	p.face_first = 0;         /* approach at once */
-	p.search_turn_s = 0.0f;   /* walk off at once */
-	p.join_near_m = 0.0f;     /* (join_when_goal_near is off) */
-	p.abandon_wait_s = 0.0f;  /* abandon at once */
-	p.keep_goal = 0;          /* circle the drawn time */
-	p.rest_s = 0.0f;          /* never rest (thesis: future work) */
+	p.goal_beside_hidden = 0;      /* any of the goal seen counts */
+	p.check_backoff_s = 0.0f;      /* look for the goal at the object */
+	p.circle_to_goal = 0;          /* circle either way */
+	p.face_first = 0;              /* approach at once */
+	p.search_turn_s = 0.0f;        /* walk off at once */
+	p.join_near_m = 0.0f;          /* (join_when_goal_near is off) */
+	p.abandon_wait_s = 0.0f;       /* abandon at once */
+	p.keep_goal = 0;               /* circle the drawn time */
+	p.check_unsure_robot_m = 0.0f; /* a turn without the goal is final */
+	p.rest_s = 0.0f;               /* never rest (thesis: future work) */
 	return p;
 }
 

@@ -594,6 +594,123 @@ static void circling_keeps_circling_otherwise(void **state)
 	stays(OBP_MOVE_AROUND_OBJECT);
 }
 
+/* A robot seen straight ahead of the camera, distance_m off, in the one
+ * tick at time t, and nothing after it. */
+static void robot_in_check_at(double t, float distance_m)
+{
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, distance_m);
+	rig_at(&r, t);
+	fake_hal_clear_blobs(&r.hal);
+}
+
+/* The turn's half way: facing away from the object. */
+static double half_turn_s(void)
+{
+	return (double)r.fw.params.check_backoff_s +
+	       0.5 * (double)r.fw.params.scan_duration_s;
+}
+
+static double turn_end_s(void)
+{
+	return (double)r.fw.params.check_backoff_s +
+	       (double)r.fw.params.scan_duration_s;
+}
+
+/* obp_table row 17 (a goal hidden by robots is not one hidden by the
+ * object): a check turn that saw no goal, but half way round, facing
+ * away from the object, a robot 0.5 m off, may have had the goal hidden
+ * by that robot: drive back and look again. */
+static void a_robot_behind_makes_the_check_unsure(void **state)
+{
+	(void)state;
+	r.fw.params.check_unsure_robot_m = 1.5f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	rig_step(&r, 0.05);
+	robot_in_check_at(half_turn_s(), 0.5f);
+	rig_at(&r, turn_end_s() - 0.01);
+	stays(OBP_CHECK_FOR_GOAL);
+	rig_at(&r, turn_end_s());
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSURE, OBP_APPROACH_OBJECT);
+}
+
+/* The check stays final (push, row 4) when the robot stood on the
+ * object's side (a tenth of the turn in), farther than 1.5 m, was seen
+ * while backing off, or check_unsure_robot_m is 0. */
+static void robots_that_cannot_hide_the_goal_leave_it_occluded(void **state)
+{
+	const double at[4] = { 0.1, 0.5, -1.0, 0.5 };
+	const float dist[4] = { 0.5f, 2.0f, 0.5f, 0.5f };
+	int i;
+
+	(void)state;
+	for (i = 0; i < 4; i++) {
+		double t0 = 100.0 * (double)(i + 1), when;
+
+		r.fw.params.check_unsure_robot_m = i == 3 ? 0.0f : 1.5f;
+		r.hal.time_s = t0;
+		rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+		when = at[i] < 0.0 ? 1.0 :
+				     (double)r.fw.params.check_backoff_s +
+					     at[i] * (double)r.fw.params
+							     .scan_duration_s;
+		robot_in_check_at(t0 + when, dist[i]);
+		rig_at(&r, t0 + turn_end_s());
+		expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED,
+		       OBP_PUSH_OBJECT);
+	}
+}
+
+/* One check turn from now, with a robot behind at its half way: where
+ * it ends. */
+static uint8_t check_with_robot_behind(void)
+{
+	double t0;
+
+	assert_int_equal(r.fw.obp.rec.state, OBP_CHECK_FOR_GOAL);
+	t0 = r.fw.obp.rec.entered_s;
+	robot_in_check_at(t0 + half_turn_s(), 0.5f);
+	rig_at(&r, t0 + turn_end_s());
+	return r.fw.obp.rec.state;
+}
+
+/* check_unsure_max (2): on coming to the object, two unsure checks,
+ * then the third pushes, robot or not; once pushing there, a check
+ * without the goal is final. Circling (or searching, or resting) leaves
+ * the object: on coming back, checks may be unsure again. */
+static void unsure_checks_are_few(void **state)
+{
+	int i;
+
+	(void)state;
+	r.fw.params.check_unsure_robot_m = 1.5f;
+	r.fw.params.check_unsure_max = 2;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	for (i = 0; i < 3; i++) {
+		see_object_touching();
+		rig_step(&r, 0.05);
+		assert_int_equal(check_with_robot_behind(),
+				 i < 2 ? OBP_APPROACH_OBJECT : OBP_PUSH_OBJECT);
+	}
+	/* Pushed push_check_s (12 s): the check after it is final. */
+	see_object_touching();
+	rig_at(&r, r.fw.obp.rec.entered_s + 12.05);
+	assert_int_equal(check_with_robot_behind(), OBP_PUSH_OBJECT);
+
+	/* Home in view: circle, for the rig's 8 s, then back. */
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_RED, 0, 10);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_MOVE_AROUND_OBJECT);
+	r.fw.obp.state_limit_s = 1.0;
+	fake_hal_clear_blobs(&r.hal);
+	see_object_touching();
+	rig_at(&r, r.fw.obp.rec.entered_s + 1.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_APPROACH_OBJECT);
+	rig_step(&r, 0.05);
+	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -642,6 +759,12 @@ int main(void)
 		cmocka_unit_test_setup(circling_keeps_circling_otherwise,
 				       setup_on),
 		/* Last: it reads what the tests above covered. */
+		cmocka_unit_test_setup(a_robot_behind_makes_the_check_unsure,
+				       setup),
+		cmocka_unit_test_setup(
+			robots_that_cannot_hide_the_goal_leave_it_occluded,
+			setup),
+		cmocka_unit_test_setup(unsure_checks_are_few, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

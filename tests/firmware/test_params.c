@@ -79,6 +79,8 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(guide_wait_max_s, 0.0f);
 	EQ(abandon_max, 0);
 	EQ(keep_goal, 1);
+	EQ(check_unsure_robot_m, 1.5f);
+	EQ(check_unsure_max, 1);
 	EQ(abandon_wait_s, 20.0f);
 	EQ(push_wall_m, 0.0f);
 	EQ(push_wall_offset_rad, 0.0f);

@@ -59,6 +59,22 @@ static void distance_follows_apparent_width(void **state)
 	assert_true(fabsf(pc.home.bearing_rad) < 0.02f);
 }
 
+/* The nearest robot is the widest green blob, with its own bearing and
+ * distance: a robot 0.5 m off, 0.3 rad right, before one 2 m off ahead. */
+static void nearest_robot_is_the_widest(void **state)
+{
+	(void)state;
+	sense();
+	assert_false(pc.robot.visible);
+	assert_false(pc.robot_seen);
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, 0.0f, 0.128f, 2.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_GREEN, -0.3f, 0.128f, 0.5f);
+	sense();
+	assert_true(pc.robot.visible && pc.robot_seen);
+	assert_true(fabsf(pc.robot.distance_m - 0.5f) < 0.1f);
+	assert_true(fabsf(pc.robot.bearing_rad + 0.3f) < 0.03f);
+}
+
 static void goal_is_home_before_any_guide(void **state)
 {
 	(void)state;
@@ -412,6 +428,7 @@ int main(void)
 		cmocka_unit_test_setup(nearest_guide_is_the_widest, setup),
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
 		cmocka_unit_test_setup(robots_before_the_object, setup),
+		cmocka_unit_test_setup(nearest_robot_is_the_widest, setup),
 		cmocka_unit_test_setup(blobs_past_the_count_are_not_seen, setup),
 		cmocka_unit_test_setup(only_the_blobs_held_are_read, setup),
 		cmocka_unit_test_setup(
