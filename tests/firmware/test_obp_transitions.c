@@ -709,6 +709,24 @@ static void unsure_checks_are_few(void **state)
 	assert_int_equal(r.fw.obp.rec.state, OBP_APPROACH_OBJECT);
 	rig_step(&r, 0.05);
 	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
+
+	/* The second unsure check, then pushing again, then the object
+	 * lost: searched for and found again, it is a new arrival. */
+	see_object_touching();
+	rig_step(&r, 0.05);
+	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
+	see_object_touching();
+	rig_step(&r, 0.05);
+	assert_int_equal(check_with_robot_behind(), OBP_PUSH_OBJECT);
+	rig_at(&r, r.fw.obp.rec.entered_s + 2.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_SEARCH_OBJECT);
+	see_object_far();
+	rig_step(&r, 0.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_APPROACH_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_touching();
+	rig_step(&r, 0.05);
+	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
 }
 
 static void every_transition_is_tested(void **state)
