@@ -58,7 +58,7 @@ struct obp_ctx {
 	double robot_behind_s; /* last time, in a check turn, a robot near
 				   on the far side from the object */
 	uint8_t checks_here;   /* checks since it came to the object (the
-				   last search, circle or rest) */
+				   last search or circle) */
 };
 
 enum obp_outcome {

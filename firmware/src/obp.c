@@ -228,8 +228,7 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	/* A robot behind may be what hid the goal: this may be the goal's
 	 * side. Just arrived, drive back and look again, a few times, then
 	 * push; once pushing here, a check without the goal is final. */
-	if (io->p->check_unsure_robot_m > 0.0f &&
-	    ctx->robot_behind_s >= ctx->rec.entered_s &&
+	if (ctx->robot_behind_s >= ctx->rec.entered_s &&
 	    ctx->checks_here <= io->p->check_unsure_max)
 		return OBP_EV_GOAL_UNSURE;
 	return OBP_EV_GOAL_OCCLUDED;
@@ -365,7 +364,6 @@ static void rest_entry(void *c, const struct fsm_io *io)
 	const struct fw_params *p = io->p;
 	double now_s = io->pc->now_s;
 
-	ctx->checks_here = 0;
 	ctx->state_limit_s = fw_rng_range(io->rng, p->rest_s, 2.0f * p->rest_s);
 	motion_walk_reset(&ctx->walk, io->rng, p, now_s);
 	/* After backing off, a half turn puts the object behind. */
@@ -467,18 +465,15 @@ static double check_turned_rad(const struct obp_ctx *ctx,
 
 /* In a check turn, a robot near enough to hide the goal, on the far
  * side from the object (more than a quarter turn from it): if the goal
- * is behind that robot, this is the goal's side of the object. */
+ * is behind that robot, this is the goal's side of the object. Backing
+ * off it still faces the object (turned 0), so a 60-degree camera sees
+ * nothing on the far side; with check_unsure_robot_m 0 no robot is near
+ * enough. */
 static int robot_behind(const struct obp_ctx *ctx, const struct fw_params *p,
 			const struct percept *pc)
 {
-	double turned;
-
 	if (ctx->rec.state != OBP_CHECK_FOR_GOAL || !pc->robot.visible ||
 	    !(pc->robot.distance_m < p->check_unsure_robot_m))
-		return 0;
-	turned = fsm_time_in_state(&ctx->rec, pc->now_s) -
-		 (double)p->check_backoff_s;
-	if (turned <= 0.0)
 		return 0;
 	return cos(check_turned_rad(ctx, p, pc->now_s) +
 		   (double)pc->robot.bearing_rad) < 0.0;

@@ -729,6 +729,20 @@ static void unsure_checks_are_few(void **state)
 	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
 }
 
+/* Push Mode starts afresh: checks left over from an earlier stint in it
+ * (before a spell in Guide Mode) do not count. */
+static void push_mode_starts_with_no_checks(void **state)
+{
+	(void)state;
+	r.fw.params.check_unsure_robot_m = 1.5f;
+	r.fw.params.check_unsure_max = 1;
+	r.fw.obp.checks_here = 7;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	see_object_touching();
+	rig_step(&r, 0.05);
+	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -783,6 +797,7 @@ int main(void)
 			robots_that_cannot_hide_the_goal_leave_it_occluded,
 			setup),
 		cmocka_unit_test_setup(unsure_checks_are_few, setup),
+		cmocka_unit_test_setup(push_mode_starts_with_no_checks, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 
