@@ -598,6 +598,21 @@ static void abandons_are_capped(void **state)
 	assert_int_equal(r.fw.guide.abandons, 0);
 }
 
+/* Guide Mode starts afresh: abandons left over from an earlier stint in
+ * it (before a spell in Push Mode) do not count, so the first robot in
+ * the line of sight is abandoned for (row 9). */
+static void guide_mode_starts_with_no_abandons(void **state)
+{
+	(void)state;
+	r.fw.params.abandon_wait_s = 0.0f;
+	r.fw.guide.abandons = 3;
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_blocked();
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_ROBOT_IN_SIGHT,
+	       GUIDE_EXPLORE_FOR_OBJECT);
+}
+
 /* abandon_wait_s (20 s here): a robot in the line of sight is waited for,
  * standing still; one that passes (10 s, then clear) costs nothing; one
  * that stays 20 s is abandoned for (row 9), as the thesis does at once. */
@@ -727,6 +742,8 @@ int main(void)
 		cmocka_unit_test_setup(follow_object_arrives, setup),
 		cmocka_unit_test_setup(follow_object_arrival_edges, setup),
 		cmocka_unit_test_setup(abandons_are_capped, setup_on),
+		cmocka_unit_test_setup(guide_mode_starts_with_no_abandons,
+				       setup_on),
 		cmocka_unit_test_setup(abandon_max_zero_always_abandons,
 				       setup_on),
 		cmocka_unit_test_setup(guide_waiting_too_long_explores,
