@@ -226,8 +226,9 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	    io->pc->now_s - ctx->goal_seen_s > ctx->repair_after_s)
 		return OBP_EV_TRAIL_LOST;
 	/* A robot behind may be what hid the goal: this may be the goal's
-	 * side. Just arrived, drive back and look again, a few times, then
-	 * push; once pushing here, a check without the goal is final. */
+	 * side. Just arrived, drive back and look again (at most
+	 * check_unsure_max times); once pushing here, a check without the
+	 * goal is final. */
 	if (ctx->robot_behind_s >= ctx->rec.entered_s &&
 	    ctx->checks_here <= io->p->check_unsure_max)
 		return OBP_EV_GOAL_UNSURE;
