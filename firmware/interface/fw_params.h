@@ -109,6 +109,13 @@ struct fw_params {
 	float guide_walk_s;           /* a would-be guide stands only after
 				      approaching the goal this long, so not
 				      in the corner it turned; 0 = at once */
+	float lead_s;                 /* a guide the object reached walks on
+				      toward its goal this long, then looks
+				      back; joins once that goal is within
+				      join_near_m; 0 = joins at once */
+	uint8_t lead_max;             /* ... at most this many times, then
+				      joins where the object reaches it;
+				      0 = no limit */
 
 	/* Issue #10: each behaviour switched off by 0 (the thesis's
 	 * controller); docs/firmware.md, "Crowds, resting and repair". */

@@ -19,6 +19,7 @@ enum guide_state {
 	GUIDE_APPROACH_GOAL,
 	GUIDE_LIGHT_AND_TURN,
 	GUIDE_FOLLOW_OBJECT, /* "Follow object & wait" */
+	GUIDE_LEAD_OBJECT,   /* ours: walk on toward its goal, still a guide */
 	GUIDE_DONE,          /* handed over to Push Mode */
 	GUIDE_STATE_COUNT
 };
@@ -34,11 +35,12 @@ enum guide_event {
 	GUIDE_EV_ROBOT_IN_SIGHT, /* another robot in the line of sight */
 	GUIDE_EV_PLACED,         /* close enough to the goal to stand */
 	GUIDE_EV_OBJECT_ARRIVED,
+	GUIDE_EV_LEAD, /* ... arrived, and lead_s > 0: lead it on */
 	GUIDE_EV_TIMEOUT,
 	GUIDE_EVENT_COUNT
 };
 
-#define GUIDE_TRANSITION_COUNT 17
+#define GUIDE_TRANSITION_COUNT 21
 
 extern const struct fsm_table guide_table;
 
@@ -50,6 +52,7 @@ struct guide_ctx {
 	float object_bearing;
 	int8_t turn_dir;
 	uint8_t abandons;    /* line-of-sight abandons since it last stood */
+	uint8_t leads;       /* times it led the object on since it stood */
 	double los_clear_s;  /* last tick no robot stood in the line of sight */
 	double follow_end_s; /* wall following ends (follow_max_s > 0) */
 };

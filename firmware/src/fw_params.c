@@ -82,6 +82,8 @@ struct fw_params fw_params_default(void)
 	p.guide_wall_clearance_m = 0.6f;
 	p.door_stand_m = 0.0f;
 	p.guide_walk_s = 0.0f;
+	p.lead_s = 8.0f;
+	p.lead_max = 1;
 
 	/* Issue #10's behaviours: those on by default were measured on
 	 * exp1, exp2 and generated maps (docs/experiments.md, the ablation

@@ -26,6 +26,7 @@ static const char *const guide_event_names[] = {
 	[GUIDE_EV_ROBOT_IN_SIGHT] = "robot-in-sight",
 	[GUIDE_EV_PLACED] = "placed",
 	[GUIDE_EV_OBJECT_ARRIVED] = "object-arrived",
+	[GUIDE_EV_LEAD] = "lead",
 	[GUIDE_EV_TIMEOUT] = "timeout",
 };
 
@@ -50,6 +51,10 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE },
 	{ GUIDE_LIGHT_AND_TURN, GUIDE_EV_TIMEOUT, GUIDE_EXPLORE_FOR_OBJECT },
 	{ GUIDE_APPROACH_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE },
+	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_LEAD, GUIDE_LEAD_OBJECT },
+	{ GUIDE_LEAD_OBJECT, GUIDE_EV_GOAL_NEAR, GUIDE_DONE },
+	{ GUIDE_LEAD_OBJECT, GUIDE_EV_NO_GOAL, GUIDE_DONE },
+	{ GUIDE_LEAD_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_LIGHT_AND_TURN },
 };
 /* clang-format on */
 
@@ -296,6 +301,16 @@ static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 	return placed(io->p, pc) ? GUIDE_EV_PLACED : FSM_NO_EVENT;
 }
 
+/* Toward the goal in view along the middle of a corridor, so the guide
+ * ends up where the object can be pushed past it. */
+static void walk_to_goal(const struct fsm_io *io)
+{
+	motion_steer(io->p, io->pc,
+		     io->pc->goal.bearing_rad +
+			     motion_corridor_correction(io->p, io->pc),
+		     io->p->cruise_pwm, 1, io->cmd);
+}
+
 static void approach_goal_act(void *c, const struct fsm_io *io)
 {
 	const struct percept *pc = io->pc;
@@ -308,12 +323,7 @@ static void approach_goal_act(void *c, const struct fsm_io *io)
 		motion_stop(io->cmd);
 		return;
 	}
-	/* Walk the middle of a corridor, so the guide ends up where the
-	 * object can be pushed past it. */
-	motion_steer(io->p, pc,
-		     pc->goal.bearing_rad +
-			     motion_corridor_correction(io->p, pc),
-		     io->p->cruise_pwm, 1, io->cmd);
+	walk_to_goal(io);
 }
 
 /* ---- Light Color & Turn, Follow Object & Wait: standing as a guide -- */
@@ -348,15 +358,25 @@ static void light_act(void *c, const struct fsm_io *io)
 	motion_turn(ctx->turn_dir, io->p->wait_turn_pwm, io->cmd);
 }
 
+/* Lead the object on (lead_s), at most lead_max times since standing:
+ * a guide that walks on is a pusher less. */
+static int leads_on(const struct guide_ctx *ctx, const struct fw_params *p)
+{
+	return p->lead_s > 0.0f &&
+	       (p->lead_max == 0 || ctx->leads < p->lead_max);
+}
+
 static uint8_t follow_event(const void *c, const struct fsm_io *io)
 {
+	const struct guide_ctx *ctx = c;
 	const struct percept *pc = io->pc;
 
 	if (pc->object.visible &&
 	    (pc->object.distance_m <= io->p->guide_join_m ||
 	     pc->object_reached))
-		return GUIDE_EV_OBJECT_ARRIVED;
-	return object_lost(c, io) ? GUIDE_EV_OBJECT_LOST : FSM_NO_EVENT;
+		return leads_on(ctx, io->p) ? GUIDE_EV_LEAD :
+					      GUIDE_EV_OBJECT_ARRIVED;
+	return object_lost(ctx, io) ? GUIDE_EV_OBJECT_LOST : FSM_NO_EVENT;
 }
 
 static void follow_act(void *c, const struct fsm_io *io)
@@ -371,6 +391,38 @@ static void follow_act(void *c, const struct fsm_io *io)
 	}
 	/* Turn on the spot only: keep the object centred. */
 	motion_steer(io->p, pc, pc->object.bearing_rad, 0, 0, io->cmd);
+}
+
+/* ---- Lead Object: ours (lead_s > 0) ---------------------------------- */
+/* Joining where the object arrived leaves the pushers blind when the next
+ * goal is out of sight from there (round a turn, through a doorway): they
+ * push on the way they came, into the wall. A guide that walks on toward
+ * its own goal instead stays the goal they push toward, along the line it
+ * saw that goal by, and joins only where the trail goes on. */
+static uint8_t lead_event(const void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+
+	if (trail_reaches_here(io->p, io->pc))
+		return GUIDE_EV_GOAL_NEAR;
+	/* A whole turn without its goal: join here, as the thesis does. */
+	if (ctx->goal_seen_s < ctx->rec.entered_s &&
+	    in_state(ctx, io) >= (double)io->p->scan_duration_s)
+		return GUIDE_EV_NO_GOAL;
+	return in_state(ctx, io) >= (double)io->p->lead_s ? GUIDE_EV_TIMEOUT :
+							    FSM_NO_EVENT;
+}
+
+static void lead_act(void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+
+	io->cmd->shell = HAL_SHELL_ORANGE;
+	if (!io->pc->goal.visible) {
+		motion_turn(ctx->turn_dir, io->p->turn_pwm, io->cmd);
+		return;
+	}
+	walk_to_goal(io);
 }
 
 static const struct fsm_state guide_states[] = {
@@ -412,6 +464,11 @@ static const struct fsm_state guide_states[] = {
 		.pick_event = follow_event,
 		.act = follow_act,
 	},
+	[GUIDE_LEAD_OBJECT] = {
+		.name = "guide/lead-object",
+		.pick_event = lead_event,
+		.act = lead_act,
+	},
 	[GUIDE_DONE] = {
 		.name = "guide/done",
 		.act = stop_act,
@@ -440,6 +497,7 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->object_bearing = 0.0f;
 	ctx->turn_dir = 1;
 	ctx->abandons = 0;
+	ctx->leads = 0;
 	ctx->los_clear_s = now_s;
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
@@ -454,7 +512,8 @@ void guide_start_at_object(struct guide_ctx *ctx, double now_s)
 	ctx->object_seen_s = now_s;
 }
 
-/* After a transition: an abandon counts, standing as a guide clears. */
+/* After a transition: an abandon and a lead count, standing as a guide
+ * clears both. */
 static void count_abandons(struct guide_ctx *ctx)
 {
 	const struct fsm_transition *t =
@@ -462,8 +521,12 @@ static void count_abandons(struct guide_ctx *ctx)
 
 	if (t->event == GUIDE_EV_ROBOT_IN_SIGHT && ctx->abandons < UINT8_MAX)
 		ctx->abandons++;
-	else if (t->event == GUIDE_EV_PLACED)
+	else if (t->event == GUIDE_EV_LEAD && ctx->leads < UINT8_MAX)
+		ctx->leads++;
+	else if (t->event == GUIDE_EV_PLACED) {
 		ctx->abandons = 0;
+		ctx->leads = 0;
+	}
 }
 
 enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,

@@ -78,6 +78,8 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(door_stand_m, 0),
 	ROW(guide_centred_frac, FW_PARAM_FLOAT, 0, 100, 0, ""),
 	SECONDS(guide_walk_s, 0),
+	SECONDS(lead_s, 0),
+	ROW(lead_max, FW_PARAM_UINT8, 0, 255, 0, " times"),
 	SECONDS(rest_s, 0),
 	ROW(rest_crowd_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
 	SHARE(rest_near_frac, 0),
@@ -230,6 +232,7 @@ static struct fw_params thesis_params(void)
 	p.abandon_wait_s = 0.0f;       /* abandon at once */
 	p.keep_goal = 0;               /* circle the drawn time */
 	p.check_unsure_robot_m = 0.0f; /* a turn without the goal is final */
+	p.lead_s = 0.0f;               /* a guide joins where reached */
 	p.rest_s = 0.0f;               /* never rest (thesis: future work) */
 	return p;
 }

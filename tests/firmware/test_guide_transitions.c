@@ -503,10 +503,12 @@ static void follow_loses_object(void **state)
 	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_LIGHT_AND_TURN);
 }
 
-/* Fig. 3.3: the object close enough: join the pushers (row 14). */
+/* Fig. 3.3: the object close enough: join the pushers (row 14, with
+ * lead_s 0, the thesis's guide). */
 static void follow_object_arrives(void **state)
 {
 	(void)state;
+	r.fw.params.lead_s = 0.0f;
 	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.2f, 0.45f, 3.0f);
 	rig_step(&r, 0.05);
@@ -526,6 +528,7 @@ static void follow_object_arrives(void **state)
 static void follow_object_arrival_edges(void **state)
 {
 	(void)state;
+	r.fw.params.lead_s = 0.0f;
 	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
 	see_object_at(2.0f);
 	{
@@ -697,6 +700,129 @@ static void guide_wait_restarts_and_can_be_off(void **state)
 	stays(GUIDE_LIGHT_AND_TURN);
 }
 
+/* ---- Leading the object on (lead_s; docs/firmware.md guide_table rows
+ * 17-20) ----------------------------------------------------------------- */
+
+/* Put a guide (lead_s 8 s) in Lead Object, through row 17: the object
+ * arrived, and with lead_s > 0 the guide walks on instead of joining. */
+static void lead_from_follow(void)
+{
+	r.fw.params.lead_s = 8.0f;
+	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	see_object_at(r.fw.params.guide_join_m - 0.1f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_LEAD, GUIDE_LEAD_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+}
+
+/* Row 17: still a guide, orange, in Guide Mode. */
+static void a_guide_leads_the_object_on(void **state)
+{
+	(void)state;
+	lead_from_follow();
+	assert_int_equal(r.fw.mode.rec.state, MODE_GUIDE);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	assert_true(fw_is_guide(&r.fw));
+}
+
+/* Row 18: it walks toward its goal (both wheels forward, still orange)
+ * and joins the pushers once the goal is within join_near_m (1.5 m); at
+ * 1.7 m not yet. */
+static void a_leading_guide_joins_at_its_goal(void **state)
+{
+	(void)state;
+	lead_from_follow();
+	see_guide_at(3.0f);
+	rig_step(&r, 0.05);
+	stays(GUIDE_LEAD_OBJECT);
+	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm > 0);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	fake_hal_clear_blobs(&r.hal);
+	see_guide_at(r.fw.params.join_near_m + 0.2f);
+	rig_step(&r, 0.05);
+	stays(GUIDE_LEAD_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_guide_at(r.fw.params.join_near_m - 0.2f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_LEAD_OBJECT, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+}
+
+/* Row 19: no goal in a whole turn (turning on the spot meanwhile): join
+ * here, as the thesis's guide does; a tick short of the turn, not yet. */
+static void a_leading_guide_without_its_goal_joins(void **state)
+{
+	double entered;
+
+	(void)state;
+	lead_from_follow();
+	entered = r.hal.time_s;
+	rig_at(&r, entered + (double)r.fw.params.scan_duration_s - 0.05);
+	stays(GUIDE_LEAD_OBJECT);
+	assert_true(r.hal.left_pwm == -r.hal.right_pwm && r.hal.left_pwm != 0);
+	rig_at(&r, entered + (double)r.fw.params.scan_duration_s);
+	expect(GUIDE_LEAD_OBJECT, GUIDE_EV_NO_GOAL, GUIDE_DONE);
+	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
+}
+
+/* Row 20: after lead_s (8 s) it looks back for the object, a guide
+ * still; a goal seen in the turn, lost again, is no reason to join. */
+static void a_leading_guide_looks_back(void **state)
+{
+	double entered;
+
+	(void)state;
+	lead_from_follow();
+	entered = r.hal.time_s;
+	see_guide_at(4.0f);
+	rig_step(&r, 0.05);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, entered + 7.95);
+	stays(GUIDE_LEAD_OBJECT);
+	rig_at(&r, entered + 8.0);
+	expect(GUIDE_LEAD_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_LIGHT_AND_TURN);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	assert_int_equal(r.fw.mode.rec.state, MODE_GUIDE);
+}
+
+/* lead_max (1): the object arriving again after one lead is joined as
+ * row 14 has it; with lead_max 0 it is led on again; standing anew
+ * (row 11) clears the count. */
+static void a_guide_leads_lead_max_times(void **state)
+{
+	(void)state;
+	lead_from_follow();
+	r.fw.params.lead_max = 1;
+	see_guide_at(4.0f);
+	rig_run_until_transition(&r, &r.fw.guide.rec, 9.0);
+	expect(GUIDE_LEAD_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_LIGHT_AND_TURN);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_at(4.0f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_at(r.fw.params.guide_join_m - 0.1f);
+	r.fw.params.lead_max = 0;
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_LEAD, GUIDE_LEAD_OBJECT);
+	assert_int_equal(r.fw.guide.leads, 2);
+
+	r.fw.params.lead_max = 2;
+	fsm_reset(&r.fw.guide.rec, GUIDE_FOLLOW_OBJECT, r.hal.time_s);
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_ARRIVED, GUIDE_DONE);
+
+	/* A robot that stands as a guide again may lead again. */
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	r.fw.guide.leads = 2;
+	fake_hal_clear_blobs(&r.hal);
+	see_home_at(r.fw.params.guide_spacing_home_m - 0.5f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+	assert_int_equal(r.fw.guide.leads, 0);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -757,6 +883,12 @@ int main(void)
 		cmocka_unit_test_setup(a_guide_stands_in_a_doorway, setup),
 		cmocka_unit_test_setup(
 			approach_goal_joins_when_it_reaches_a_guide, setup),
+		cmocka_unit_test_setup(a_guide_leads_the_object_on, setup),
+		cmocka_unit_test_setup(a_leading_guide_joins_at_its_goal, setup),
+		cmocka_unit_test_setup(a_leading_guide_without_its_goal_joins,
+				       setup),
+		cmocka_unit_test_setup(a_leading_guide_looks_back, setup),
+		cmocka_unit_test_setup(a_guide_leads_lead_max_times, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

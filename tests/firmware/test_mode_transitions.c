@@ -104,6 +104,7 @@ static void neither_means_guide(void **state)
 static void guide_done_means_push(void **state)
 {
 	(void)state;
+	r.fw.params.lead_s = 0.0f; /* joins where the object arrives */
 	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
 	/* Whatever Push Mode was before (here: handed over to Guide Mode
 	 * by trail repair), it starts afresh. */
