@@ -823,6 +823,20 @@ static void a_guide_leads_lead_max_times(void **state)
 	assert_int_equal(r.fw.guide.leads, 0);
 }
 
+/* A robot that comes to Guide Mode again has led nothing yet: it leads
+ * the first time its object arrives, whatever it did before. */
+static void guide_mode_starts_with_no_leads(void **state)
+{
+	(void)state;
+	r.fw.params.lead_s = 8.0f;
+	r.fw.params.lead_max = 1;
+	r.fw.guide.leads = 1;
+	rig_put_guide(&r, GUIDE_FOLLOW_OBJECT);
+	see_object_at(r.fw.params.guide_join_m - 0.1f);
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_LEAD, GUIDE_LEAD_OBJECT);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -889,6 +903,7 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(a_leading_guide_looks_back, setup),
 		cmocka_unit_test_setup(a_guide_leads_lead_max_times, setup),
+		cmocka_unit_test_setup(guide_mode_starts_with_no_leads, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 
