@@ -837,6 +837,23 @@ static void guide_mode_starts_with_no_leads(void **state)
 	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_LEAD, GUIDE_LEAD_OBJECT);
 }
 
+/* Wall following to the object off (seek_follow_share 0, the default):
+ * Guide Mode's start draws no number for it. The generator advances as
+ * for the fresh walk alone, so runs are as they were without it
+ * (docs/firmware.md: a behaviour off draws nothing). */
+static void seek_follow_off_draws_nothing(void **state)
+{
+	struct fw_rng expected;
+	struct walk_ctx walk;
+
+	(void)state;
+	r.fw.params.seek_follow_share = 0.0f;
+	expected = r.fw.rng;
+	motion_walk_reset(&walk, &expected, &r.fw.params, r.hal.time_s);
+	guide_reset(&r.fw.guide, &r.fw.rng, &r.fw.params, r.hal.time_s);
+	assert_memory_equal(&expected, &r.fw.rng, sizeof(expected));
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -904,6 +921,7 @@ int main(void)
 		cmocka_unit_test_setup(a_leading_guide_looks_back, setup),
 		cmocka_unit_test_setup(a_guide_leads_lead_max_times, setup),
 		cmocka_unit_test_setup(guide_mode_starts_with_no_leads, setup),
+		cmocka_unit_test_setup(seek_follow_off_draws_nothing, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 
