@@ -6,6 +6,7 @@ seeds: 1-10
 variants:
   - {name: default}
   - {name: no-lead, firmware: {lead_s: 0}}
+  - {name: no-check-unsure, firmware: {check_unsure_robot_m: 0}}
   - {name: no-check-backoff, firmware: {check_backoff_s: 0}}
   - {name: no-goal-beside-hidden, firmware: {goal_beside_hidden: 0}}
   - {name: no-circle-to-goal, firmware: {circle_to_goal: 0}}

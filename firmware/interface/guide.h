@@ -35,7 +35,7 @@ enum guide_event {
 	GUIDE_EV_ROBOT_IN_SIGHT, /* another robot in the line of sight */
 	GUIDE_EV_PLACED,         /* close enough to the goal to stand */
 	GUIDE_EV_OBJECT_ARRIVED,
-	GUIDE_EV_LEAD, /* ... arrived, and lead_s > 0: lead it on */
+	GUIDE_EV_LEAD, /* ... arrived, and lead_s, lead_max say lead it on */
 	GUIDE_EV_TIMEOUT,
 	GUIDE_EVENT_COUNT
 };
