@@ -284,6 +284,19 @@ static void robot_in_front_of_object_splits_it(void **state)
 	assert_int_equal(frame.blobs[HAL_COLOUR_GREEN][0].first_px, 22);
 }
 
+/* Two blobs of one colour (the object split by a robot in front of it):
+ * each centroid is the middle of its own pixels, not of both. */
+static void each_blob_has_its_own_centroid(void **state)
+{
+	(void)state;
+	paint(10, 21, blue);
+	paint(28, 40, blue);
+	segment();
+	assert_int_equal(frame.blob_count[HAL_COLOUR_BLUE], 2);
+	assert_true(frame.blobs[HAL_COLOUR_BLUE][0].centroid_px == 15.5f);
+	assert_true(frame.blobs[HAL_COLOUR_BLUE][1].centroid_px == 34.0f);
+}
+
 static void keeps_the_widest_blobs_in_order(void **state)
 {
 	int i;
@@ -351,6 +364,7 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(robot_in_front_of_object_splits_it,
 				       setup),
+		cmocka_unit_test_setup(each_blob_has_its_own_centroid, setup),
 		cmocka_unit_test_setup(keeps_the_widest_blobs_in_order, setup),
 		cmocka_unit_test_setup(empty_frame_has_no_blobs, setup),
 		cmocka_unit_test_setup(bad_arguments_are_refused, setup),
