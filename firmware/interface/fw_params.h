@@ -116,6 +116,11 @@ struct fw_params {
 	uint8_t lead_max;             /* ... at most this many times, then
 				      joins where the object reaches it;
 				      0 = no limit */
+	float guide_stall_s;          /* a guide that sees the object within
+				      guide_stall_m come no nearer (by a
+				      tenth) this long joins the pushers;
+				      0 = waits for it */
+	float guide_stall_m;
 
 	/* Issue #10: each behaviour switched off by 0 (the thesis's
 	 * controller); docs/firmware.md, "Crowds, resting and repair". */

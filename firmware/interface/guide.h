@@ -36,11 +36,12 @@ enum guide_event {
 	GUIDE_EV_PLACED,         /* close enough to the goal to stand */
 	GUIDE_EV_OBJECT_ARRIVED,
 	GUIDE_EV_LEAD, /* ... arrived, and lead_s, lead_max say lead it on */
+	GUIDE_EV_OBJECT_STALLED, /* in view, and no nearer for guide_stall_s */
 	GUIDE_EV_TIMEOUT,
 	GUIDE_EVENT_COUNT
 };
 
-#define GUIDE_TRANSITION_COUNT 21
+#define GUIDE_TRANSITION_COUNT 22
 
 extern const struct fsm_table guide_table;
 
@@ -55,6 +56,9 @@ struct guide_ctx {
 	uint8_t leads;       /* times it led the object on since it stood */
 	double los_clear_s;  /* last tick no robot stood in the line of sight */
 	double follow_end_s; /* wall following ends (follow_max_s > 0) */
+	float object_nearer_m;  /* the object's distance when it last came a
+				   tenth nearer, since the guide stood ... */
+	double object_nearer_s; /* ... and when */
 };
 
 enum guide_outcome {

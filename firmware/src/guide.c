@@ -4,6 +4,7 @@
  * Same shape as obp.c: percept -> event -> table -> action, one row of
  * guide_states per state, driven by fsm_step().
  */
+#include <float.h>
 #include <math.h>
 
 #include "guide.h"
@@ -14,6 +15,11 @@
 
 /* A doorway's middle: the two side echoes within this of each other. */
 #define DOOR_CENTRED_M 0.15f
+
+/* The object comes nearer to a guide when its estimated distance drops
+ * below this share of what it was when it last came nearer: single
+ * frames' noise in the blob's width is smaller. */
+#define NEARER_SHARE 0.9f
 
 static const char *const guide_event_names[] = {
 	[GUIDE_EV_OBJECT_SEEN] = "object-seen",
@@ -27,6 +33,7 @@ static const char *const guide_event_names[] = {
 	[GUIDE_EV_PLACED] = "placed",
 	[GUIDE_EV_OBJECT_ARRIVED] = "object-arrived",
 	[GUIDE_EV_LEAD] = "lead",
+	[GUIDE_EV_OBJECT_STALLED] = "object-stalled",
 	[GUIDE_EV_TIMEOUT] = "timeout",
 };
 
@@ -55,6 +62,7 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_LEAD_OBJECT, GUIDE_EV_GOAL_NEAR, GUIDE_DONE },
 	{ GUIDE_LEAD_OBJECT, GUIDE_EV_NO_GOAL, GUIDE_DONE },
 	{ GUIDE_LEAD_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_LIGHT_AND_TURN },
+	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE },
 };
 /* clang-format on */
 
@@ -376,6 +384,13 @@ static uint8_t follow_event(const void *c, const struct fsm_io *io)
 	     pc->object_reached))
 		return leads_on(ctx, io->p) ? GUIDE_EV_LEAD :
 					      GUIDE_EV_OBJECT_ARRIVED;
+	/* Near, in view and coming no nearer: too few pushers to move it,
+	 * or it is stuck; this guide helps more as a pusher, and the trail
+	 * beyond it still stands. */
+	if (io->p->guide_stall_s > 0.0f && pc->object.visible &&
+	    pc->object.distance_m <= io->p->guide_stall_m &&
+	    pc->now_s - ctx->object_nearer_s >= (double)io->p->guide_stall_s)
+		return GUIDE_EV_OBJECT_STALLED;
 	return object_lost(ctx, io) ? GUIDE_EV_OBJECT_LOST : FSM_NO_EVENT;
 }
 
@@ -499,6 +514,8 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->abandons = 0;
 	ctx->leads = 0;
 	ctx->los_clear_s = now_s;
+	ctx->object_nearer_m = FLT_MAX;
+	ctx->object_nearer_s = now_s;
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 	ctx->walk.wall_side = 0;
@@ -512,9 +529,17 @@ void guide_start_at_object(struct guide_ctx *ctx, double now_s)
 	ctx->object_seen_s = now_s;
 }
 
+/* The object's approach is judged afresh from where a guide stands. */
+static void forget_object_distance(struct guide_ctx *ctx, double now_s)
+{
+	ctx->object_nearer_m = FLT_MAX;
+	ctx->object_nearer_s = now_s;
+}
+
 /* After a transition: an abandon and a lead count, standing as a guide
- * clears both. */
-static void count_abandons(struct guide_ctx *ctx)
+ * clears both; standing, or standing again after a lead, starts the
+ * object's approach afresh. */
+static void count_abandons(struct guide_ctx *ctx, double now_s)
 {
 	const struct fsm_transition *t =
 		&guide_table.transitions[ctx->rec.last_transition];
@@ -526,6 +551,23 @@ static void count_abandons(struct guide_ctx *ctx)
 	else if (t->event == GUIDE_EV_PLACED) {
 		ctx->abandons = 0;
 		ctx->leads = 0;
+	}
+	if (t->to == GUIDE_LIGHT_AND_TURN && t->from != GUIDE_FOLLOW_OBJECT)
+		forget_object_distance(ctx, now_s);
+}
+
+/* A standing guide notes when the object came nearer (its distance
+ * estimated from the blob's width). */
+static void note_object_distance(struct guide_ctx *ctx,
+				 const struct percept *pc)
+{
+	int standing = ctx->rec.state == GUIDE_LIGHT_AND_TURN ||
+		       ctx->rec.state == GUIDE_FOLLOW_OBJECT;
+
+	if (standing && pc->object.visible &&
+	    pc->object.distance_m < NEARER_SHARE * ctx->object_nearer_m) {
+		ctx->object_nearer_m = pc->object.distance_m;
+		ctx->object_nearer_s = pc->now_s;
 	}
 }
 
@@ -544,9 +586,10 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 		ctx->goal_seen_s = pc->now_s;
 	if (!los_blocked(pc))
 		ctx->los_clear_s = pc->now_s;
+	note_object_distance(ctx, pc);
 	before = ctx->rec.transition_count;
 	fsm_step(&guide_table, &ctx->rec, ctx, &io);
 	if (ctx->rec.transition_count != before)
-		count_abandons(ctx);
+		count_abandons(ctx, pc->now_s);
 	return ctx->rec.state == GUIDE_DONE ? GUIDE_JOIN_PUSH : GUIDE_CONTINUE;
 }

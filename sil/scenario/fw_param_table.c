@@ -80,6 +80,8 @@ const struct fw_param_desc fw_param_table[] = {
 	SECONDS(guide_walk_s, 0),
 	SECONDS(lead_s, 0),
 	ROW(lead_max, FW_PARAM_UINT8, 0, 255, 0, " times"),
+	SECONDS(guide_stall_s, 0),
+	METRES(guide_stall_m, 0),
 	SECONDS(rest_s, 0),
 	ROW(rest_crowd_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
 	SHARE(rest_near_frac, 0),
@@ -233,6 +235,7 @@ static struct fw_params thesis_params(void)
 	p.keep_goal = 0;               /* circle the drawn time */
 	p.check_unsure_robot_m = 0.0f; /* a turn without the goal is final */
 	p.lead_s = 0.0f;               /* a guide joins where reached */
+	p.guide_stall_s = 0.0f;        /* ... and waits for it to come */
 	p.rest_s = 0.0f;               /* never rest (thesis: future work) */
 	return p;
 }

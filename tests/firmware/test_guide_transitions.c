@@ -837,6 +837,155 @@ static void guide_mode_starts_with_no_leads(void **state)
 	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_LEAD, GUIDE_LEAD_OBJECT);
 }
 
+/* ---- An object that comes no nearer (guide_stall_s; docs/firmware.md
+ * guide_table row 21) ------------------------------------------------- */
+
+/* The distance the robot estimates for the object the fake HAL shows. */
+static float estimated_object_m(void)
+{
+	struct percept pc;
+
+	percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
+		       &r.hal.frame, 0.0);
+	assert_true(pc.object.visible);
+	return pc.object.distance_m;
+}
+
+/* Stand as a guide by Home at `at_s` (row 11), as a guide does. */
+static void stand_by_home_at(double at_s)
+{
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	see_home_at(r.fw.params.guide_spacing_home_m - 0.5f);
+	rig_at(&r, at_s);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+	fake_hal_clear_blobs(&r.hal);
+}
+
+/* Row 21: a guide that has watched the object 1.8 m away (within
+ * guide_stall_m, 2 m) for 120 s (guide_stall_s) without it coming
+ * nearer joins the pushers; a tick before, it still waits, orange. */
+static void a_guide_joins_an_object_that_comes_no_nearer(void **state)
+{
+	(void)state;
+	r.fw.params.guide_stall_s = 120.0f;
+	r.fw.params.guide_stall_m = 2.0f;
+	stand_by_home_at(100.0);
+	see_object_at(1.8f);
+	rig_at(&r, 100.05);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT);
+	rig_run(&r, 119.0);
+	rig_at(&r, 219.95);
+	stays(GUIDE_FOLLOW_OBJECT);
+	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	rig_at(&r, 220.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE);
+	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
+	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
+}
+
+/* Only a near object: 3 m away (beyond guide_stall_m) it is waited for
+ * however long it takes; at 2 m the wait ends. */
+static void a_far_object_is_waited_for(void **state)
+{
+	(void)state;
+	r.fw.params.guide_stall_s = 120.0f;
+	r.fw.params.guide_stall_m = 2.0f;
+	stand_by_home_at(100.0);
+	see_object_at(3.0f);
+	rig_at(&r, 100.05);
+	rig_run(&r, 1000.0);
+	stays(GUIDE_FOLLOW_OBJECT);
+	r.fw.params.guide_stall_m = estimated_object_m();
+	rig_step(&r, 0.05);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE);
+}
+
+/* The wait runs from the object's last coming nearer by a tenth: from
+ * 1.8 m to 1.5 m starts it again, to 1.75 m does not. */
+static void a_nearer_object_is_waited_for_again(void **state)
+{
+	float far_m, nearer_m;
+
+	(void)state;
+	r.fw.params.guide_stall_s = 120.0f;
+	r.fw.params.guide_stall_m = 2.0f;
+	stand_by_home_at(100.0);
+	see_object_at(1.8f);
+	far_m = estimated_object_m();
+	rig_run(&r, 100.0);
+	stays(GUIDE_FOLLOW_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_at(1.5f);
+	nearer_m = estimated_object_m();
+	assert_true(nearer_m < 0.9f * far_m);
+	rig_step(&r, 0.05);
+	rig_at(&r, 200.0 + 119.9);
+	stays(GUIDE_FOLLOW_OBJECT);
+	rig_at(&r, 200.0 + 120.1);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE);
+
+	stand_by_home_at(1000.0);
+	see_object_at(1.8f);
+	rig_at(&r, 1000.05);
+	rig_run(&r, 100.0);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_at(1.75f);
+	assert_true(estimated_object_m() >= 0.9f * far_m);
+	rig_at(&r, 1000.05 + 120.0);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE);
+}
+
+/* The wait starts when the guide first sees the object, not when it
+ * stood; time with the object out of view counts (it may be behind a
+ * pusher), but the guide joins only with the object in view. After
+ * leading the object on (row 20) the wait starts again. */
+static void a_stalled_object_is_joined_in_view(void **state)
+{
+	(void)state;
+	r.fw.params.guide_stall_s = 120.0f;
+	r.fw.params.guide_stall_m = 2.0f;
+	stand_by_home_at(100.0);
+	rig_at(&r, 500.0);
+	stays(GUIDE_LIGHT_AND_TURN);
+	see_object_at(1.8f);
+	rig_at(&r, 500.05);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT);
+	rig_at(&r, 600.0);
+	stays(GUIDE_FOLLOW_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 605.0);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_LOST, GUIDE_LIGHT_AND_TURN);
+	rig_at(&r, 700.0);
+	stays(GUIDE_LIGHT_AND_TURN);
+	see_object_at(1.8f);
+	rig_at(&r, 700.05);
+	expect(GUIDE_LIGHT_AND_TURN, GUIDE_EV_OBJECT_SEEN, GUIDE_FOLLOW_OBJECT);
+	rig_at(&r, 700.1);
+	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE);
+
+	lead_from_follow();
+	see_guide_at(4.0f);
+	rig_run_until_transition(&r, &r.fw.guide.rec, 9.0);
+	expect(GUIDE_LEAD_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_LIGHT_AND_TURN);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_at(1.8f);
+	rig_run(&r, 119.0);
+	stays(GUIDE_FOLLOW_OBJECT);
+}
+
+/* guide_stall_s 0 (the thesis): a guide waits for the object for ever. */
+static void stall_off_waits_for_ever(void **state)
+{
+	(void)state;
+	r.fw.params.guide_stall_s = 0.0f;
+	stand_by_home_at(100.0);
+	see_object_at(1.8f);
+	rig_at(&r, 100.05);
+	rig_at(&r, 10000.0);
+	stays(GUIDE_FOLLOW_OBJECT);
+}
+
 /* Wall following to the object off (seek_follow_share 0, the default):
  * Guide Mode's start draws no number for it. The generator advances as
  * for the fresh walk alone, so runs are as they were without it
@@ -922,6 +1071,14 @@ int main(void)
 		cmocka_unit_test_setup(a_guide_leads_lead_max_times, setup),
 		cmocka_unit_test_setup(guide_mode_starts_with_no_leads, setup),
 		cmocka_unit_test_setup(seek_follow_off_draws_nothing, setup),
+		cmocka_unit_test_setup(a_guide_joins_an_object_that_comes_no_nearer,
+				       setup),
+		cmocka_unit_test_setup(a_far_object_is_waited_for, setup),
+		cmocka_unit_test_setup(a_nearer_object_is_waited_for_again,
+				       setup),
+		cmocka_unit_test_setup(a_stalled_object_is_joined_in_view,
+				       setup),
+		cmocka_unit_test_setup(stall_off_waits_for_ever, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

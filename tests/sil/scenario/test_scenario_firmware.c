@@ -87,6 +87,7 @@ static void test_thesis_preset(void **state)
 	assert_true(p->seek_follow_share == 0.0f);
 	assert_true(p->check_unsure_robot_m == 0.0f);
 	assert_true(p->lead_s == 0.0f);
+	assert_true(p->guide_stall_s == 0.0f);
 	/* What the thesis gives no number for stays ours. */
 	assert_int_equal(p->cruise_pwm, 440);
 	assert_true(p->braitenberg_weights[2][0] == -70000.0f);
