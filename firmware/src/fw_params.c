@@ -84,7 +84,7 @@ struct fw_params fw_params_default(void)
 	p.guide_walk_s = 0.0f;
 	p.lead_s = 8.0f;
 	p.lead_max = 1;
-	p.guide_stall_s = 120.0f;
+	p.guide_stall_s = 0.0f; /* on (120 s) lost the maze: docs/firmware.md */
 	p.guide_stall_m = 2.0f;
 
 	/* Issue #10's behaviours: those on by default were measured on

@@ -556,15 +556,13 @@ static void count_abandons(struct guide_ctx *ctx, double now_s)
 		forget_object_distance(ctx, now_s);
 }
 
-/* A standing guide notes when the object came nearer (its distance
- * estimated from the blob's width). */
+/* Note when the object came nearer (its distance estimated from the
+ * blob's width); what counts is only since the robot last stood as a
+ * guide, which forgets what came before. */
 static void note_object_distance(struct guide_ctx *ctx,
 				 const struct percept *pc)
 {
-	int standing = ctx->rec.state == GUIDE_LIGHT_AND_TURN ||
-		       ctx->rec.state == GUIDE_FOLLOW_OBJECT;
-
-	if (standing && pc->object.visible &&
+	if (pc->object.visible &&
 	    pc->object.distance_m < NEARER_SHARE * ctx->object_nearer_m) {
 		ctx->object_nearer_m = pc->object.distance_m;
 		ctx->object_nearer_s = pc->now_s;

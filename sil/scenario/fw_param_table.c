@@ -235,7 +235,6 @@ static struct fw_params thesis_params(void)
 	p.keep_goal = 0;               /* circle the drawn time */
 	p.check_unsure_robot_m = 0.0f; /* a turn without the goal is final */
 	p.lead_s = 0.0f;               /* a guide joins where reached */
-	p.guide_stall_s = 0.0f;        /* ... and waits for it to come */
 	p.rest_s = 0.0f;               /* never rest (thesis: future work) */
 	return p;
 }

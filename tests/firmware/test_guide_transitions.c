@@ -864,7 +864,8 @@ static void stand_by_home_at(double at_s)
 
 /* Row 21: a guide that has watched the object 1.8 m away (within
  * guide_stall_m, 2 m) for 120 s (guide_stall_s) without it coming
- * nearer joins the pushers; a tick before, it still waits, orange. */
+ * nearer joins the pushers; a tick before, it still waits, orange, and
+ * with the object hidden for a moment (a pusher in front) too. */
 static void a_guide_joins_an_object_that_comes_no_nearer(void **state)
 {
 	(void)state;
@@ -878,7 +879,11 @@ static void a_guide_joins_an_object_that_comes_no_nearer(void **state)
 	rig_at(&r, 219.95);
 	stays(GUIDE_FOLLOW_OBJECT);
 	assert_int_equal(r.hal.shell, HAL_SHELL_ORANGE);
+	fake_hal_clear_blobs(&r.hal);
 	rig_at(&r, 220.05);
+	stays(GUIDE_FOLLOW_OBJECT);
+	see_object_at(1.8f);
+	rig_at(&r, 220.1);
 	expect(GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE);
 	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
@@ -946,6 +951,7 @@ static void a_stalled_object_is_joined_in_view(void **state)
 	r.fw.params.guide_stall_s = 120.0f;
 	r.fw.params.guide_stall_m = 2.0f;
 	stand_by_home_at(100.0);
+	rig_at(&r, 101.0);
 	rig_at(&r, 500.0);
 	stays(GUIDE_LIGHT_AND_TURN);
 	see_object_at(1.8f);
@@ -1071,8 +1077,8 @@ int main(void)
 		cmocka_unit_test_setup(a_guide_leads_lead_max_times, setup),
 		cmocka_unit_test_setup(guide_mode_starts_with_no_leads, setup),
 		cmocka_unit_test_setup(seek_follow_off_draws_nothing, setup),
-		cmocka_unit_test_setup(a_guide_joins_an_object_that_comes_no_nearer,
-				       setup),
+		cmocka_unit_test_setup(
+			a_guide_joins_an_object_that_comes_no_nearer, setup),
 		cmocka_unit_test_setup(a_far_object_is_waited_for, setup),
 		cmocka_unit_test_setup(a_nearer_object_is_waited_for_again,
 				       setup),
