@@ -890,7 +890,8 @@ static void a_guide_joins_an_object_that_comes_no_nearer(void **state)
 }
 
 /* Only a near object: 3 m away (beyond guide_stall_m) it is waited for
- * however long it takes; at 2 m the wait ends. */
+ * however long it takes; with guide_stall_m exactly its estimated
+ * distance, the wait is over. */
 static void a_far_object_is_waited_for(void **state)
 {
 	(void)state;
