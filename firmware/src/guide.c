@@ -503,6 +503,13 @@ const struct fsm_table guide_table = {
 	GUIDE_EVENT_COUNT,
 };
 
+/* The object's approach is judged afresh from where a guide stands. */
+static void forget_object_distance(struct guide_ctx *ctx, double now_s)
+{
+	ctx->object_nearer_m = FLT_MAX;
+	ctx->object_nearer_s = now_s;
+}
+
 void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 		 const struct fw_params *p, double now_s)
 {
@@ -514,8 +521,7 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->abandons = 0;
 	ctx->leads = 0;
 	ctx->los_clear_s = now_s;
-	ctx->object_nearer_m = FLT_MAX;
-	ctx->object_nearer_s = now_s;
+	forget_object_distance(ctx, now_s);
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 	ctx->walk.wall_side = 0;
@@ -529,17 +535,10 @@ void guide_start_at_object(struct guide_ctx *ctx, double now_s)
 	ctx->object_seen_s = now_s;
 }
 
-/* The object's approach is judged afresh from where a guide stands. */
-static void forget_object_distance(struct guide_ctx *ctx, double now_s)
-{
-	ctx->object_nearer_m = FLT_MAX;
-	ctx->object_nearer_s = now_s;
-}
-
 /* After a transition: an abandon and a lead count, standing as a guide
  * clears both; standing, or standing again after a lead, starts the
  * object's approach afresh. */
-static void count_abandons(struct guide_ctx *ctx, double now_s)
+static void note_transition(struct guide_ctx *ctx, double now_s)
 {
 	const struct fsm_transition *t =
 		&guide_table.transitions[ctx->rec.last_transition];
@@ -588,6 +587,6 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 	before = ctx->rec.transition_count;
 	fsm_step(&guide_table, &ctx->rec, ctx, &io);
 	if (ctx->rec.transition_count != before)
-		count_abandons(ctx, pc->now_s);
+		note_transition(ctx, pc->now_s);
 	return ctx->rec.state == GUIDE_DONE ? GUIDE_JOIN_PUSH : GUIDE_CONTINUE;
 }
