@@ -36,7 +36,7 @@ enum guide_event {
 	GUIDE_EV_PLACED,         /* close enough to the goal to stand */
 	GUIDE_EV_OBJECT_ARRIVED,
 	GUIDE_EV_LEAD, /* ... arrived, and lead_s, lead_max say lead it on */
-	GUIDE_EV_OBJECT_STALLED, /* in view, and no nearer for guide_stall_s */
+	GUIDE_EV_OBJECT_STALLED, /* near, in view, no nearer for guide_stall_s */
 	GUIDE_EV_TIMEOUT,
 	GUIDE_EVENT_COUNT
 };

@@ -2,6 +2,8 @@
  * fw_params.c - the controller's defaults. docs/firmware.md lists each with
  * its source; keep the two in step.
  */
+#include <string.h>
+
 #include "fw_params.h"
 
 /* Thesis Table 4.1, rows IR1..IR9, columns Motor 1, Motor 2. */
@@ -18,6 +20,8 @@ struct fw_params fw_params_default(void)
 	struct fw_params p;
 	int i;
 
+	/* A field this list forgets is 0, never whatever the stack held. */
+	memset(&p, 0, sizeof(p));
 	/* 2*pi rad/s on 21 mm wheels, the thesis's V-REP cap, is 0.132 m/s:
 	 * 44 % of the Khepera III's 0.3 m/s. */
 	p.cruise_pwm = 440;
