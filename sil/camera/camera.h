@@ -46,6 +46,38 @@ void camera_set_raster_threads(unsigned n);
  * when OSMesa cannot make a context or the sizes are impossible. */
 struct camera_rig *camera_rig_create(const struct camera_params *p,
 				     size_t robot_count, char *err, size_t len);
+
+/* An OSMesa context (camera_gl.h), for camera_rig_create_warm(). */
+struct camera_gl;
+
+/*
+ * A context made ahead of any rig and drawn with once, so that llvmpipe
+ * has compiled its shaders: a process that makes one and then forks
+ * (sil_run --serve) hands every child a context whose first frame costs
+ * no start-up. Sets LP_NUM_THREADS=0 first, whatever the environment
+ * says: a context with rasterizer threads would not survive fork(). NULL
+ * with a message in err. The caller owns it, to give to
+ * camera_rig_create_warm() or to free with camera_context_free().
+ */
+struct camera_gl *camera_context_warm(char *err, size_t len);
+/* In the process that made it: destroy it whole. */
+void camera_context_free(struct camera_gl *gl);
+/* In a child forked after it was made: free the child's handle and
+ * leave OSMesa's context to the child's exit (camera_gl_leave()). */
+void camera_context_leave(struct camera_gl *gl);
+
+/*
+ * camera_rig_create() in a child forked after camera_context_warm(), with
+ * that context (warm, the child's copy) instead of a new one. The rig
+ * renders the same pixels as with a new context, on one thread. It owns
+ * warm from this call on, even when it fails, and frees it without
+ * destroying OSMesa's part, which the child's exit gives back (a
+ * process that did not fork would keep it to its end). NULL warm:
+ * camera_rig_create() itself.
+ */
+struct camera_rig *camera_rig_create_warm(
+	const struct camera_params *p, size_t robot_count,
+	struct camera_gl *warm, char *err, size_t len);
 void camera_rig_destroy(struct camera_rig *rig);
 
 /*

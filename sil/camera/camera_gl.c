@@ -61,18 +61,61 @@ void camera_set_raster_threads(unsigned n)
 	setenv("LP_NUM_THREADS", count, 0);
 }
 
+static int check_size(uint32_t width, uint32_t height, char *err, size_t len)
+{
+	if (width == 0 || height == 0 || width > INT_MAX / 4 / height) {
+		snprintf(err, len, "camera: framebuffer %ux%u is impossible",
+			 (unsigned)width, (unsigned)height);
+		return -1;
+	}
+	return 0;
+}
+
+/* Bind a width x height colour buffer of our own to the context, then
+ * set the state every frame relies on. gl->colour is replaced. */
+static int bind_buffer(struct camera_gl *gl, uint32_t width, uint32_t height,
+		       const uint8_t background[3], char *err, size_t len)
+{
+	GLint dims[2] = { 0, 0 };
+	void *colour = calloc((size_t)width * height, 4);
+
+	if (colour == NULL) {
+		snprintf(err, len, "camera: out of memory");
+		return -1;
+	}
+	if (!OSMesaMakeCurrent(gl->ctx, colour, GL_UNSIGNED_BYTE,
+			       (GLsizei)width, (GLsizei)height)) {
+		snprintf(err, len, "camera: OSMesa cannot draw into %ux%u",
+			 (unsigned)width, (unsigned)height);
+		free(colour);
+		return -1;
+	}
+	free(gl->colour);
+	gl->colour = colour;
+	gl->width = width;
+	gl->height = height;
+	glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+	if ((GLint)width > dims[0] || (GLint)height > dims[1]) {
+		snprintf(err, len, "camera: framebuffer %ux%u exceeds %dx%d",
+			 (unsigned)width, (unsigned)height, dims[0], dims[1]);
+		return -1;
+	}
+	set_state(gl, background);
+	if (glGetError() != GL_NO_ERROR) {
+		snprintf(err, len, "camera: OpenGL refused the set-up");
+		return -1;
+	}
+	return 0;
+}
+
 struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 				   const uint8_t background[3], char *err,
 				   size_t len)
 {
 	struct camera_gl *gl;
-	GLint dims[2] = { 0, 0 };
 
-	if (width == 0 || height == 0 || width > INT_MAX / 4 / height) {
-		snprintf(err, len, "camera: framebuffer %ux%u is impossible",
-			 (unsigned)width, (unsigned)height);
+	if (check_size(width, height, err, len) != 0)
 		return NULL;
-	}
 	/* One thread unless camera_set_raster_threads() said otherwise:
 	 * llvmpipe's workers cost more than these tiny frames take when the
 	 * simulator runs on one core. */
@@ -86,40 +129,29 @@ struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 	if (getenv("MALLOC_TRIM_THRESHOLD_") == NULL)
 		mallopt(M_TRIM_THRESHOLD, 64 << 20);
 	gl = calloc(1, sizeof(*gl));
-	if (gl == NULL)
-		goto out_of_memory;
-	gl->width = width;
-	gl->height = height;
-	gl->colour = calloc((size_t)width * height, 4);
-	if (gl->colour == NULL)
-		goto out_of_memory;
+	if (gl == NULL) {
+		snprintf(err, len, "camera: out of memory");
+		return NULL;
+	}
 	gl->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
 	if (gl->ctx == NULL) {
 		snprintf(err, len, "camera: OSMesa cannot make a context");
 		goto fail;
 	}
-	if (make_current(gl) != 0) {
-		snprintf(err, len, "camera: OSMesa cannot draw into %ux%u",
-			 (unsigned)width, (unsigned)height);
+	if (bind_buffer(gl, width, height, background, err, len) != 0)
 		goto fail;
-	}
-	glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
-	if ((GLint)width > dims[0] || (GLint)height > dims[1]) {
-		snprintf(err, len, "camera: framebuffer %ux%u exceeds %dx%d",
-			 (unsigned)width, (unsigned)height, dims[0], dims[1]);
-		goto fail;
-	}
-	set_state(gl, background);
-	if (glGetError() != GL_NO_ERROR) {
-		snprintf(err, len, "camera: OpenGL refused the set-up");
-		goto fail;
-	}
 	return gl;
-out_of_memory:
-	snprintf(err, len, "camera: out of memory");
 fail:
 	camera_gl_destroy(gl);
 	return NULL;
+}
+
+int camera_gl_resize(struct camera_gl *gl, uint32_t width, uint32_t height,
+		     const uint8_t background[3], char *err, size_t len)
+{
+	if (check_size(width, height, err, len) != 0)
+		return -1;
+	return bind_buffer(gl, width, height, background, err, len);
 }
 
 void camera_gl_destroy(struct camera_gl *gl)
@@ -131,6 +163,14 @@ void camera_gl_destroy(struct camera_gl *gl)
 			OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
 		OSMesaDestroyContext(gl->ctx);
 	}
+	free(gl->colour);
+	free(gl);
+}
+
+void camera_gl_leave(struct camera_gl *gl)
+{
+	if (gl == NULL)
+		return;
 	free(gl->colour);
 	free(gl);
 }

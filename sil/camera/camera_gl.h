@@ -28,6 +28,24 @@ struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 void camera_gl_destroy(struct camera_gl *gl);
 
 /*
+ * Free ours (the framebuffer, the handle) and leave OSMesa's context to
+ * the process's exit: in a child forked from the process that made it,
+ * destroying it would copy every page it frees, for memory the exit
+ * gives back anyway. The context stays current.
+ */
+void camera_gl_leave(struct camera_gl *gl);
+
+/*
+ * Give the context a new width x height framebuffer (the old one is
+ * freed) and set its state again, as camera_gl_create() leaves it: what
+ * it draws from then on is what a new context of that size would draw.
+ * Returns 0, or -1 with a message in err; the context is then unusable
+ * and only camera_gl_destroy() is left to do with it.
+ */
+int camera_gl_resize(struct camera_gl *gl, uint32_t width, uint32_t height,
+		     const uint8_t background[3], char *err, size_t len);
+
+/*
  * Clear rows [0, rows) of the framebuffer, draw the count / 3 triangles of
  * v there and read those rows back into pixels (width * rows RGBA, bottom
  * row first). Makes the context current if it is not. Returns 0, or -1 on

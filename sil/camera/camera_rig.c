@@ -8,6 +8,8 @@
  * OSMesa in one draw; read the used rows back once; reduce each strip's
  * band to the camera's line.
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,6 +46,7 @@ struct camera_rig {
 	uint32_t cols, rows; /* strips across and down */
 	uint32_t fb_width;   /* framebuffer width, pixels */
 	struct camera_gl *gl;
+	int gl_inherited;       /* gl came warm from a parent process */
 	uint8_t *pixels;        /* read back: fb_width x used rows, RGBA */
 	uint32_t *slot_robot;   /* the robot in each strip this frame */
 	struct rig_part *parts; /* part_cap of them, made as needed */
@@ -82,8 +85,60 @@ static int layout(const struct camera_params *p, size_t n, uint32_t *cols,
 	return 0;
 }
 
+struct camera_gl *camera_context_warm(char *err, size_t len)
+{
+	/* One camera's strip with one triangle in the rig's state and
+	 * vertex layout: the shader variants every later frame uses. */
+	struct camera_params p = camera_params_default(128, 1.0, 1.0);
+	struct camera_vertex tri[3];
+	uint8_t bg[3], *pixels;
+	struct camera_gl *gl;
+	int i;
+
+	setenv("LP_NUM_THREADS", "0", 1);
+	camera_background_rgb(bg);
+	gl = camera_gl_create(p.width_px, p.band_rows, bg, err, len);
+	if (gl == NULL)
+		return NULL;
+	memset(tri, 0, sizeof(tri));
+	for (i = 0; i < 3; i++) {
+		tri[i].x = i == 1 ? 0.5f : -0.5f;
+		tri[i].y = i == 2 ? 0.5f : -0.5f;
+		tri[i].w = 1.0f;
+		camera_colour_rgb(SCENE_BLUE, tri[i].rgba);
+		tri[i].rgba[3] = 255;
+	}
+	pixels = malloc((size_t)p.width_px * p.band_rows * 4);
+	if (pixels == NULL ||
+	    camera_gl_draw(gl, tri, 3, p.band_rows, pixels) != 0) {
+		snprintf(err, len, "camera: the first frame failed");
+		free(pixels);
+		camera_gl_destroy(gl);
+		return NULL;
+	}
+	free(pixels);
+	return gl;
+}
+
+void camera_context_free(struct camera_gl *gl)
+{
+	camera_gl_destroy(gl);
+}
+
+void camera_context_leave(struct camera_gl *gl)
+{
+	camera_gl_leave(gl);
+}
+
 struct camera_rig *camera_rig_create(const struct camera_params *p,
 				     size_t robot_count, char *err, size_t len)
+{
+	return camera_rig_create_warm(p, robot_count, NULL, err, len);
+}
+
+struct camera_rig *camera_rig_create_warm(
+	const struct camera_params *p, size_t robot_count,
+	struct camera_gl *warm, char *err, size_t len)
 {
 	struct camera_rig *rig;
 	uint8_t bg[3];
@@ -92,11 +147,16 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 	if (!camera_params_valid(p) || robot_count == 0 ||
 	    robot_count > UINT32_MAX / 2) {
 		snprintf(err, len, "camera: impossible parameters or count");
+		camera_gl_leave(warm);
 		return NULL;
 	}
 	rig = calloc(1, sizeof(*rig));
-	if (rig == NULL)
+	if (rig == NULL) {
+		camera_gl_leave(warm);
 		goto out_of_memory;
+	}
+	rig->gl = warm;
+	rig->gl_inherited = warm != NULL;
 	rig->p = *p;
 	rig->robot_count = robot_count;
 	if (layout(p, robot_count, &rig->cols, &rig->rows) != 0) {
@@ -118,8 +178,13 @@ struct camera_rig *camera_rig_create(const struct camera_params *p,
 		rig->rgba[c][3] = 255;
 	}
 	camera_background_rgb(bg);
-	rig->gl = camera_gl_create(rig->fb_width, rig->rows * p->band_rows, bg,
-				   err, len);
+	if (rig->gl == NULL)
+		rig->gl = camera_gl_create(rig->fb_width,
+					   rig->rows * p->band_rows, bg, err,
+					   len);
+	else if (camera_gl_resize(rig->gl, rig->fb_width,
+				  rig->rows * p->band_rows, bg, err, len) != 0)
+		goto fail;
 	if (rig->gl == NULL)
 		goto fail;
 	return rig;
@@ -134,7 +199,10 @@ void camera_rig_destroy(struct camera_rig *rig)
 {
 	if (rig == NULL)
 		return;
-	camera_gl_destroy(rig->gl);
+	if (rig->gl_inherited)
+		camera_gl_leave(rig->gl);
+	else
+		camera_gl_destroy(rig->gl);
 	camera_grid_free(&rig->grid);
 	camera_vbuf_free(&rig->vbuf);
 	free_parts(rig);

@@ -13,6 +13,7 @@
 void cli_usage(FILE *to)
 {
 	fputs("usage: sil_run SCENARIO.yaml [options]\n"
+	      "       sil_run --serve\n"
 	      "\n"
 	      "Runs the Guide-Based OBP firmware, one instance per robot, in the\n"
 	      "scenario's ODE world with rendered line cameras and an LCM sensor\n"
@@ -51,6 +52,15 @@ void cli_usage(FILE *to)
 	      "                       (default 1); the result is the same for\n"
 	      "                       every N\n"
 	      "  --quiet              no progress line\n"
+	      "  --serve              run one run per line of stdin, each line\n"
+	      "                       LOG, then the run's arguments, separated\n"
+	      "                       by tabs; each runs in a child forked from\n"
+	      "                       one process that loaded OSMesa once, its\n"
+	      "                       output appended to LOG (empty: stderr),\n"
+	      "                       with the result it would have alone; one\n"
+	      "                       line on stdout per run: its exit status,\n"
+	      "                       or minus the signal that ended it\n"
+	      "                       (sil_campaign's warm start)\n"
 	      "  --help               this text\n"
 	      "\n"
 	      "exit status: 0 the object reached Home, 1 the time limit came\n"
@@ -134,6 +144,10 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 			cli->quiet = 1;
 			continue;
 		}
+		if (strcmp(a, "--serve") == 0) {
+			cli->serve = 1;
+			continue;
+		}
 		/* "-" alone may name a file; any other dash is an option. */
 		if (a[0] != '-' || a[1] == '\0') {
 			if (cli->scenario_path != NULL) {
@@ -205,6 +219,15 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		} else {
 			cli->lcm_url = v;
 		}
+	}
+	if (cli->serve) {
+		if (argc != 2) {
+			snprintf(err, len,
+				 "--serve takes nothing else: each line of "
+				 "stdin gives a run's arguments");
+			return -1;
+		}
+		return 0;
 	}
 	if (cli->scenario_path == NULL) {
 		snprintf(err, len, "no scenario file given (see --help)");

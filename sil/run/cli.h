@@ -34,6 +34,7 @@ struct cli {
 	int quiet;
 	int help;
 	int print_params;   /* --print-params: print them, run nothing */
+	int serve;          /* --serve: runs from stdin (serve.h), alone */
 	const char *preset; /* --preset NAME, NULL: the scenario's */
 	size_t set_count;   /* --set NAME=VALUE, in order */
 	const char *sets[CLI_MAX_SETS];

@@ -12,6 +12,9 @@
 #include <string.h>
 #include <time.h>
 
+#include <unistd.h>
+
+#include "bench_startup.h"
 #include "scenario/scenario.h"
 #include "sim.h"
 
@@ -42,6 +45,7 @@ static void usage(void)
 {
 	puts("usage: sil_bench [--span SIM_SECONDS] [--scale-span SIM_SECONDS]\n"
 	     "                 [--max-robots N] [--threads N] [--baseline FILE]\n"
+	     "                 [--startup-runs N] [--sil-run PATH]\n"
 	     "\n"
 	     "Runs exp2 and exp3 (default 300 simulated seconds each) and open\n"
 	     "arenas of 16, 64, 256, 1024 and 4096 robots at 0.375 robots per\n"
@@ -52,7 +56,10 @@ static void usage(void)
 	     "from issue #11 beside ours. --threads N runs sensing, firmware and\n"
 	     "rasterization on N threads (sil_run --threads). --baseline FILE\n"
 	     "reads the printed output of another sil_bench (e.g. one built from\n"
-	     "an older commit, run just before) and adds our speed-up over it.");
+	     "an older commit, run just before) and adds our speed-up over it.\n"
+	     "First it times sil_run's start-up on exp3, --startup-runs times\n"
+	     "(default 10; 0: not) as a process of its own and as a request to\n"
+	     "sil_run --serve (the sil_run beside sil_bench, or --sil-run).");
 }
 
 static double wall_clock_s(void)
@@ -223,7 +230,18 @@ int main(int argc, char **argv)
 	size_t max_robots = 4096, i;
 	struct baseline bl;
 	const char *baseline_path = NULL;
-	int a, failed = 0;
+	char sil_run[4096], exp3[1024];
+	int a, failed = 0, startup_runs = 10;
+	ssize_t n;
+
+	/* The sil_run built beside this sil_bench. */
+	n = readlink("/proc/self/exe", sil_run, sizeof(sil_run) - 1);
+	sil_run[n > 0 ? n : 0] = '\0';
+	if (strrchr(sil_run, '/') != NULL &&
+	    (size_t)(strrchr(sil_run, '/') - sil_run) + 9 < sizeof(sil_run))
+		strcpy(strrchr(sil_run, '/') + 1, "sil_run");
+	else
+		snprintf(sil_run, sizeof(sil_run), "sil_run");
 
 	for (a = 1; a < argc; a++) {
 		if (strcmp(argv[a], "--help") == 0) {
@@ -241,6 +259,11 @@ int main(int argc, char **argv)
 			bench_threads = (unsigned)atoi(argv[++a]);
 		} else if (a + 1 < argc && strcmp(argv[a], "--baseline") == 0) {
 			baseline_path = argv[++a];
+		} else if (a + 1 < argc &&
+			   strcmp(argv[a], "--startup-runs") == 0) {
+			startup_runs = atoi(argv[++a]);
+		} else if (a + 1 < argc && strcmp(argv[a], "--sil-run") == 0) {
+			snprintf(sil_run, sizeof(sil_run), "%s", argv[++a]);
 		} else {
 			fprintf(stderr, "sil_bench: unknown argument '%s'\n",
 				argv[a]);
@@ -257,6 +280,14 @@ int main(int argc, char **argv)
 	if (baseline_path != NULL && read_baseline(baseline_path, &bl) != 0)
 		return 2;
 
+	if (startup_runs > 0) {
+		snprintf(exp3, sizeof(exp3), "%s/scenarios/exp3.yaml",
+			 SOURCE_DIR);
+		printf("Start-up, exp3 for 0.01 simulated s (%s):\n", sil_run);
+		fflush(stdout);
+		failed |= bench_startup(sil_run, exp3, startup_runs) != 0;
+		printf("\n");
+	}
 	printf("Thesis scenarios, %.0f simulated seconds each, %u thread%s:\n",
 	       span, bench_threads, bench_threads > 1 ? "s" : "");
 	failed |= bench_file("exp2", span, bl.exp_rtf[0]) != 0;

@@ -6,10 +6,13 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/types.h>
 #include <unistd.h>
 
+#include "camera/camera.h"
 #include "cli.h"
 #include "scenario/scenario.h"
+#include "serve.h"
 #include "sim.h"
 
 enum {
@@ -24,10 +27,13 @@ _Static_assert(CLI_MAX_ROBOTS == SCENARIO_MAX_ROBOTS,
 	       "--robots must take what a scenario takes");
 
 static volatile sig_atomic_t stop_requested;
+/* --serve: the run in progress, which a stop is passed on to. */
+static volatile pid_t serving_child;
 
 static void on_signal(int sig)
 {
-	(void)sig;
+	if (serving_child > 0)
+		kill(serving_child, sig);
 	stop_requested = 1;
 }
 
@@ -38,14 +44,14 @@ static void on_signal(int sig)
  * system calls from failing with EINTR. A parent may have blocked them;
  * unblock them so a run can always be stopped.
  */
-static void catch_stop_signals(void)
+static void catch_stop_signals(int restart)
 {
 	struct sigaction sa;
 	sigset_t set;
 
 	memset(&sa, 0, sizeof(sa));
 	sa.sa_handler = on_signal;
-	sa.sa_flags = SA_RESTART;
+	sa.sa_flags = restart ? SA_RESTART : 0;
 	sigemptyset(&sa.sa_mask);
 	sigaction(SIGINT, &sa, NULL);
 	sigaction(SIGTERM, &sa, NULL);
@@ -94,7 +100,12 @@ static int print_params(const struct scenario *sc)
 	return 0;
 }
 
-int main(int argc, char **argv)
+/*
+ * One run as the command line says. warm: NULL, or a camera context
+ * (camera_context_warm()) the run takes, even when it fails or does not
+ * run. Returns sil_run's exit status.
+ */
+static int run_command(int argc, char **argv, struct camera_gl *warm)
 {
 	struct scenario_error serr;
 	struct sim_options opt;
@@ -106,14 +117,18 @@ int main(int argc, char **argv)
 	int rc = EXIT_USAGE;
 	size_t i;
 
-	catch_stop_signals();
 	if (cli_parse(argc, argv, &cli, err, sizeof(err)) != 0) {
 		fprintf(stderr, "sil_run: %s\n", err);
-		return EXIT_USAGE;
+		goto out;
+	}
+	if (cli.serve) {
+		fprintf(stderr, "sil_run: --serve cannot be a request\n");
+		goto out;
 	}
 	if (cli.help) {
 		cli_usage(stdout);
-		return 0;
+		rc = 0;
+		goto out;
 	}
 
 	sc = scenario_load(cli.scenario_path, &serr);
@@ -153,6 +168,8 @@ int main(int argc, char **argv)
 	opt.snapshot_every_s = cli.snapshot_every_s;
 	opt.threads = cli.threads;
 	opt.progress = !cli.quiet && isatty(STDERR_FILENO);
+	opt.warm_camera = warm;
+	warm = NULL;
 
 	sim = sim_create(sc, &opt, err, sizeof(err));
 	if (sim == NULL) {
@@ -174,7 +191,47 @@ int main(int argc, char **argv)
 bad_scenario:
 	fprintf(stderr, "%s\n", scenario_error_format(&serr, buf, sizeof(buf)));
 out:
+	camera_context_leave(warm);
 	sim_destroy(sim);
 	scenario_free(sc);
 	return rc;
+}
+
+static int run_request(int argc, char **argv, void *warm)
+{
+	catch_stop_signals(1);
+	return run_command(argc, argv, warm);
+}
+
+/*
+ * --serve: load everything and warm a camera context once, then fork a
+ * run per request (serve.h). The children inherit the warm context; the
+ * server never draws again, so every child starts from the same state.
+ */
+static int serve(void)
+{
+	struct camera_gl *warm;
+	char err[256];
+	int rc;
+
+	catch_stop_signals(0);
+	warm = camera_context_warm(err, sizeof(err));
+	if (warm == NULL) {
+		fprintf(stderr, "sil_run --serve: %s\n", err);
+		return EXIT_RUN_FAILED;
+	}
+	rc = serve_requests(STDIN_FILENO, STDOUT_FILENO, run_request, warm,
+			    &serving_child, &stop_requested);
+	camera_context_free(warm);
+	if (rc != 0)
+		return EXIT_RUN_FAILED;
+	return stop_requested ? EXIT_INTERRUPTED : 0;
+}
+
+int main(int argc, char **argv)
+{
+	if (argc == 2 && strcmp(argv[1], "--serve") == 0)
+		return serve();
+	catch_stop_signals(1);
+	return run_command(argc, argv, NULL);
 }

@@ -269,6 +269,7 @@ void sim_destroy(struct sim *s)
 	if (s == NULL)
 		return;
 	pool_stop(s);
+	camera_context_leave(s->opt.warm_camera); /* not yet the rig's */
 	world_sensing_destroy(s->sensing);
 	free(s->ir);
 	free(s->sonar);
@@ -337,8 +338,11 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	size_t i;
 
 	s = calloc(1, sizeof(*s));
-	if (s == NULL)
+	if (s == NULL) {
+		if (opt != NULL)
+			camera_context_leave(opt->warm_camera);
 		goto out_of_memory;
+	}
 	s->sc = sc;
 	s->opt = opt != NULL ? *opt : sim_options_default();
 	s->robots = sc->robots.count;
@@ -380,7 +384,9 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	if (s->threads > 1)
 		camera_set_raster_threads(s->threads);
 	cp = camera_params_default(cam->width_px, cam->fov_rad, cam->range_m);
-	s->rig = camera_rig_create(&cp, s->robots, err, len);
+	s->rig = camera_rig_create_warm(&cp, s->robots, s->opt.warm_camera, err,
+					len);
+	s->opt.warm_camera = NULL;
 	if (s->rig == NULL)
 		goto fail;
 	s->act.set_wheels = set_wheels;

@@ -35,6 +35,10 @@ struct sim_options {
 	/* sensing and firmware on this many threads (0 or 1: the caller's
 	 * only); the run's result does not depend on it */
 	unsigned threads;
+	/* NULL, or, in a child forked after camera_context_warm(), that
+	 * context (sil_run --serve): sim_create() owns it from the call on,
+	 * even when it fails (camera_rig_create_warm()) */
+	struct camera_gl *warm_camera;
 };
 
 struct sim_options sim_options_default(void);

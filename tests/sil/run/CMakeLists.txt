@@ -152,3 +152,11 @@ add_test(NAME sil_run_lcm_log_fails COMMAND ${CMAKE_COMMAND}
 add_test(NAME sil_run_short_success COMMAND ${CMAKE_COMMAND}
          -DCMD=$<TARGET_FILE:sil_run>|${CMAKE_CURRENT_SOURCE_DIR}/near_home.yaml|--quiet
          -DRC=0 -DOUT=near_home:.success.*real.time -P ${check})
+
+# sil_run --serve: forked runs give the files of runs alone, bit for bit;
+# a bad request, a stop and the end of input behave.
+add_test(NAME sil_run_serve_same_result COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_serve.py $<TARGET_FILE:sil_run>
+         ${scen} ${work}/serve)
+set_tests_properties(sil_run_serve_same_result PROPERTIES LABELS no-sanitize
+                     TIMEOUT 600)

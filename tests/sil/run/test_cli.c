@@ -196,6 +196,21 @@ static void limits_are_allowed(void **state)
 	assert_int_equal(cli.seed, 4294967295u);
 }
 
+/* --serve stands alone: a request line gives a run's arguments. */
+static void serve_stands_alone(void **state)
+{
+	const char *alone[] = { "sil_run", "--serve" };
+	const char *with_scenario[] = { "sil_run", "--serve", "a.yaml" };
+	const char *after_scenario[] = { "sil_run", "a.yaml", "--serve" };
+
+	(void)state;
+	assert_int_equal(parse(2, alone), 0);
+	assert_true(cli.serve);
+	assert_null(cli.scenario_path);
+	expect_error(3, with_scenario, "--serve takes nothing else");
+	expect_error(3, after_scenario, "--serve takes nothing else");
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -206,6 +221,7 @@ int main(void)
 		cmocka_unit_test(mistakes_say_what_is_allowed),
 		cmocka_unit_test(limits_are_allowed),
 		cmocka_unit_test(firmware_options),
+		cmocka_unit_test(serve_stands_alone),
 	};
 
 	return cmocka_run_group_tests_name("sil_run command line", tests, NULL,

@@ -73,6 +73,11 @@ def parser():
     r.add_argument("--sil-run", metavar="PATH",
                    help="the sil_run to use (default: $SIL_RUN, ./sil_run "
                    "beside sil_campaign, or the build folder's)")
+    r.add_argument("--no-serve", action="store_true",
+                   help="start sil_run afresh for every run, instead of "
+                   "forking each from a sil_run --serve that loaded "
+                   "OSMesa once (the default when sil_run has it; the "
+                   "results are the same, bit for bit)")
     r.add_argument("--slurm", action="store_true",
                    help="submit the missing runs as one Slurm job array "
                    "(sbatch --array) and print its job id instead of "
@@ -158,7 +163,9 @@ def cmd_run(a):
         return EXIT_OK
     jobs = a.jobs or local.default_jobs()
     try:
-        done, ok, failed = local.run_missing(a.out, plan, sil_run, jobs)
+        serve = not a.no_serve and runs_mod.can_serve(sil_run)
+        done, ok, failed = local.run_missing(a.out, plan, sil_run, jobs,
+                                             serve=serve)
     except local.Interrupted:
         sys.stderr.write("sil_campaign: interrupted; the same command "
                          "resumes (finished runs are kept)\n")

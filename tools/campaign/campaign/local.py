@@ -1,6 +1,7 @@
 """The local backend: every missing run with sil_run, N at a time."""
 
 import os
+import queue
 import signal
 import sys
 import threading
@@ -14,11 +15,43 @@ class Interrupted(Exception):
     pass
 
 
-def run_missing(root, runs, sil_run, jobs, out=None):
+class _Servers:
+    """A sil_run --serve per job slot, started when first needed; a
+    server that broke is replaced for the next run."""
+
+    def __init__(self, sil_run):
+        self.sil_run = sil_run
+        self.idle = queue.Queue()
+        self.all = []
+        self.lock = threading.Lock()
+
+    def take(self):
+        try:
+            s = self.idle.get_nowait()
+        except queue.Empty:
+            s = None
+        if s is None or not s.alive():
+            s = runs_mod.Server(self.sil_run)
+            with self.lock:
+                self.all.append(s)
+        return s
+
+    def give_back(self, s):
+        self.idle.put(s)
+
+    def close(self):
+        with self.lock:
+            for s in self.all:
+                s.close()
+
+
+def run_missing(root, runs, sil_run, jobs, out=None, serve=False):
     """Run every run that is not done, jobs at a time, with a progress
-    display. Returns (done, successes, failed). On Ctrl-C (SIGINT) or
-    SIGTERM the running sil_runs are stopped (they write their results,
-    marked interrupted) and Interrupted is raised: a rerun resumes."""
+    display. Returns (done, successes, failed). serve: each job slot runs
+    its runs through one sil_run --serve (runs_mod.Server), with the same
+    results. On Ctrl-C (SIGINT) or SIGTERM the running sil_runs are
+    stopped (they write their results, marked interrupted) and
+    Interrupted is raised: a rerun resumes."""
     out = out or sys.stderr
     todo, done, ok = [], 0, 0
     for run in runs:
@@ -41,10 +74,18 @@ def run_missing(root, runs, sil_run, jobs, out=None):
             if stopping.is_set():
                 proc.send_signal(signal.SIGINT)
 
+    servers = _Servers(sil_run) if serve else None
+
     def one(run):
         if stopping.is_set():
             return run, "skipped", None
-        state, result, _ = runs_mod.run_one(root, run, sil_run, on_start)
+        server = servers.take() if servers else None
+        try:
+            state, result, _ = runs_mod.run_one(root, run, sil_run,
+                                                on_start, server)
+        finally:
+            if server:
+                servers.give_back(server)
         return run, state, result
 
     def on_term(signum, frame):
@@ -75,11 +116,15 @@ def run_missing(root, runs, sil_run, jobs, out=None):
                     p.send_signal(signal.SIGINT)
         futures.wait(pending)
         pool.shutdown(wait=True)
+        if servers:
+            servers.close()
         prog.end()
         signal.signal(signal.SIGTERM, old_term)
         signal.signal(signal.SIGINT, old_int)
         raise Interrupted()
     pool.shutdown(wait=True)
+    if servers:
+        servers.close()
     prog.end()
     signal.signal(signal.SIGTERM, old_term)
     signal.signal(signal.SIGINT, old_int)

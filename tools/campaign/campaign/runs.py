@@ -150,13 +150,98 @@ def state_of(root, run):
     return st["state"], None
 
 
+def can_serve(sil_run):
+    """Whether this sil_run has --serve (older builds do not)."""
+    try:
+        p = subprocess.run([sil_run, "--help"], capture_output=True,
+                           text=True, timeout=60)
+    except (OSError, subprocess.SubprocessError):
+        return False
+    return p.returncode == 0 and "--serve" in p.stdout
+
+
+class Server:
+    """One sil_run --serve (docs/campaigns.md, "Warm start"): runs one run
+    at a time, each in a child forked from a process that loaded OSMesa
+    and compiled its shaders once, with the result sil_run gives alone.
+    Not shared between threads."""
+
+    def __init__(self, sil_run):
+        self.proc = subprocess.Popen(
+            [sil_run, "--serve"], stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+            bufsize=1)
+
+    def alive(self):
+        return self.proc.poll() is None
+
+    def run(self, args, log_path):
+        """Run sil_run ARGS with its output appended to log_path. Returns
+        its exit status (minus a signal's number), or None when the
+        server is gone (stopped, or it failed)."""
+        fields = [log_path] + list(args)
+        if any("\t" in f or "\n" in f for f in fields):
+            raise ValueError("a tab or a newline in %r" % fields)
+        try:
+            self.proc.stdin.write("\t".join(fields) + "\n")
+            self.proc.stdin.flush()
+            line = self.proc.stdout.readline()
+        except (OSError, ValueError):
+            return None
+        try:
+            return int(line)
+        except ValueError:
+            return None
+
+    def stopped(self):
+        """Whether the server ended because it was told to stop."""
+        rc = self.proc.poll()
+        return rc in (130, -signal.SIGINT, -signal.SIGTERM)
+
+    def close(self):
+        try:
+            self.proc.stdin.close()
+        except OSError:
+            pass
+        self.proc.wait()
+
+
+def _run_fresh(cmd, log_path, on_start):
+    """sil_run as a process of its own; its exit status, None when it
+    cannot start."""
+    with open(log_path, "a", encoding="utf-8") as log:
+        try:
+            proc = subprocess.Popen(cmd, stdout=log, stderr=log,
+                                    stdin=subprocess.DEVNULL)
+        except OSError as e:
+            log.write("cannot start %s: %s\n" % (cmd[0], e.strerror))
+            return None
+        if on_start:
+            on_start(proc)
+        return proc.wait()
+
+
+def _run_served(server, args, log_path, on_start):
+    """The run as server's next; its exit status, 130 when the server was
+    stopped before it ended, None when the server broke."""
+    if on_start:
+        on_start(server.proc)
+    rc = server.run(args, log_path)
+    if rc is None:
+        with open(log_path, "a", encoding="utf-8") as log:
+            log.write("sil_run --serve ended before the run did\n")
+        rc = 130 if server.stopped() else None
+    return rc
+
+
 # sil_run's exit status: 0 Home, 1 time limit (both a finished run),
 # 2 usage, 3 run failed, 130 interrupted.
-def run_one(root, run, sil_run, on_start=None):
+def run_one(root, run, sil_run, on_start=None, server=None):
     """Run one run into its folder with its log; write status.json. Returns
     (state, result or None, exit code). A run that ends without a whole
     result.json is "failed" with its log; one stopped by a signal is
-    "interrupted" (redone on resume)."""
+    "interrupted" (redone on resume). With server (a Server of this
+    sil_run) the run is its next, with the same files and result."""
     d = run_dir(root, run)
     os.makedirs(d, exist_ok=True)
     try:
@@ -170,18 +255,11 @@ def run_one(root, run, sil_run, on_start=None):
                 "started": time.time()})
     with open(log_path, "w", encoding="utf-8") as log:
         log.write("$ %s\n" % " ".join(cmd))
-        log.flush()
-        try:
-            proc = subprocess.Popen(cmd, stdout=log, stderr=log,
-                                    stdin=subprocess.DEVNULL)
-        except OSError as e:
-            log.write("cannot start %s: %s\n" % (sil_run, e.strerror))
-            rc = None
-            proc = None
-        if proc is not None:
-            if on_start:
-                on_start(proc)
-            rc = proc.wait()
+    if server is not None:
+        rc = _run_served(server, run["args"] + ["--out", d], log_path,
+                         on_start)
+    else:
+        rc = _run_fresh(cmd, log_path, on_start)
     result = read_result(root, run)
     if result is not None and rc in (0, 1):
         state = "done"

@@ -154,16 +154,27 @@ def run_task(root, batch, task):
               encoding="utf-8") as f:
         chunk = json.load(f)[task]
     rc = 0
-    for rid in chunk:
-        run = by_id[rid]
-        if runs_mod.state_of(root, run)[0] == "done":
-            continue
-        state, result, code = runs_mod.run_one(root, run, doc["sil_run"])
-        print("%s: %s (exit status %s)" % (rid, state, code), flush=True)
-        if state == "interrupted":
-            return 130
-        if state != "done":
-            rc = 1
+    todo = [by_id[rid] for rid in chunk
+            if runs_mod.state_of(root, by_id[rid])[0] != "done"]
+    # Several runs in a task: one sil_run --serve pays the start-up once.
+    server = None
+    if len(todo) > 1 and runs_mod.can_serve(doc["sil_run"]):
+        server = runs_mod.Server(doc["sil_run"])
+    try:
+        for run in todo:
+            if server is not None and not server.alive():
+                server = runs_mod.Server(doc["sil_run"])
+            state, result, code = runs_mod.run_one(
+                root, run, doc["sil_run"], server=server)
+            print("%s: %s (exit status %s)" % (run["id"], state, code),
+                  flush=True)
+            if state == "interrupted":
+                return 130
+            if state != "done":
+                rc = 1
+    finally:
+        if server is not None:
+            server.close()
     return rc
 
 

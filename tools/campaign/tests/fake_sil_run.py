@@ -4,14 +4,54 @@ a small parameter set; a run writes a result.json whose success and time
 follow from the seed (success when the seed is odd, at 100 * seed s).
 FAKE_FAIL_SEED makes that seed exit 3 without results; FAKE_HANG_SEED
 makes that seed wait for SIGINT (then exit 130, results marked
-interrupted). Every run appends its seed to $FAKE_LOG."""
+interrupted). Every run appends its seed to $FAKE_LOG. With FAKE_SERVE
+set, --help names --serve and --serve serves runs as sil_run --serve does
+(each a child process, stops passed on), noting each in $FAKE_SERVE_LOG."""
 import json
 import os
 import signal
+import subprocess
 import sys
 import time
 
 args = sys.argv[1:]
+
+
+def serve():
+    child = [None]
+
+    def on_stop(sig, frame):
+        if child[0] is None:
+            sys.exit(130)
+        child[0].send_signal(sig)
+        stopped.append(sig)
+
+    stopped = []
+    signal.signal(signal.SIGINT, on_stop)
+    signal.signal(signal.SIGTERM, on_stop)
+    for line in sys.stdin:
+        fields = line.rstrip("\n").split("\t")
+        with open(fields[0], "a") as log:
+            child[0] = subprocess.Popen(
+                [sys.executable, os.path.abspath(__file__)] + fields[1:],
+                stdout=log, stderr=log, stdin=subprocess.DEVNULL)
+            rc = child[0].wait()
+            child[0] = None
+        if os.environ.get("FAKE_SERVE_LOG"):
+            with open(os.environ["FAKE_SERVE_LOG"], "a") as f:
+                f.write("%s\n" % fields[1:])
+        print(rc, flush=True)
+        if stopped:
+            sys.exit(130)
+    sys.exit(0)
+
+
+if args == ["--help"]:
+    print("usage: fake_sil_run%s" % (" [--serve]" if os.environ.get(
+        "FAKE_SERVE") else ""))
+    sys.exit(0)
+if args == ["--serve"] and os.environ.get("FAKE_SERVE"):
+    serve()
 
 
 def opt(name, default=None):

@@ -246,3 +246,40 @@ class RealSilRunTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class ServedCampaignTest(CampaignTest):
+    """Every test above again, with the runs served by a (fake) sil_run
+    --serve, as sil_campaign does when sil_run has it."""
+
+    def setUp(self):
+        super().setUp()
+        self.served = os.path.join(self.d, "served.log")
+        self.env = dict(self.env, FAKE_SERVE="1", FAKE_SERVE_LOG=self.served)
+
+    def served_runs(self):
+        try:
+            with open(self.served) as f:
+                return len(f.read().splitlines())
+        except FileNotFoundError:
+            return 0
+
+    def test_runs_go_through_the_server(self):
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-4\n")
+        out = os.path.join(self.d, "out")
+        p = self.sil_campaign("run", camp, "--out", out, "-j", "2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(self.served_runs(), 4)
+        with open(os.path.join(out, "runs", "exp-rS-default-s1",
+                               "run.log")) as f:
+            log = f.read()
+        self.assertTrue(log.startswith("$ "), log)
+        self.assertIn("fake: done", log)
+
+    def test_no_serve_starts_each_run_afresh(self):
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-2\n")
+        out = os.path.join(self.d, "out")
+        p = self.sil_campaign("run", camp, "--out", out, "--no-serve")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(self.served_runs(), 0)
+        self.assertEqual(self.seeds_run(), [1, 2])
