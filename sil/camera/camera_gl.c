@@ -171,6 +171,10 @@ void camera_gl_leave(struct camera_gl *gl)
 {
 	if (gl == NULL)
 		return;
+	/* Unbound first: a current context would still draw into (and
+	 * flush to) the buffer freed here. */
+	if (gl->ctx != NULL && OSMesaGetCurrentContext() == gl->ctx)
+		OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
 	free(gl->colour);
 	free(gl);
 }

@@ -31,7 +31,7 @@ void camera_gl_destroy(struct camera_gl *gl);
  * Free ours (the framebuffer, the handle) and leave OSMesa's context to
  * the process's exit: in a child forked from the process that made it,
  * destroying it would copy every page it frees, for memory the exit
- * gives back anyway. The context stays current.
+ * gives back anyway. No context is current afterwards.
  */
 void camera_gl_leave(struct camera_gl *gl);
 

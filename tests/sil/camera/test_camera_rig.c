@@ -301,6 +301,37 @@ static void parts_give_the_same_lines(void **state)
 	camera_rig_destroy(rig);
 }
 
+/*
+ * A rig given a warm context (made and drawn with once at 128 pixels,
+ * as sil_run --serve does before it forks) draws a crowd's lines exactly
+ * as a rig with a new context: the framebuffer it gets is larger, and
+ * the state is set again.
+ */
+static void a_warm_context_draws_what_a_new_one_draws(void **state)
+{
+	static uint8_t a[CROWD * LINE_BYTES], b[CROWD * LINE_BYTES];
+	struct camera_params p = test_params();
+	struct camera_rig *fresh = make_rig(CROWD), *warmed;
+	struct camera_gl *warm;
+	struct test_scene t;
+	char err[256];
+
+	(void)state;
+	warm = camera_context_warm(err, sizeof(err));
+	if (warm == NULL)
+		fail_msg("camera_context_warm: %s", err);
+	warmed = camera_rig_create_warm(&p, CROWD, warm, err, sizeof(err));
+	if (warmed == NULL)
+		fail_msg("camera_rig_create_warm: %s", err);
+	crowd(&t);
+	assert_int_equal(camera_rig_render(fresh, &t.s, NULL, a), 0);
+	memset(b, 0, sizeof(b));
+	assert_int_equal(camera_rig_render(warmed, &t.s, NULL, b), 0);
+	assert_memory_equal(a, b, sizeof(a));
+	camera_rig_destroy(warmed);
+	camera_rig_destroy(fresh);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -312,6 +343,7 @@ int main(void)
 		cmocka_unit_test(a_lost_robot_breaks_nothing),
 		cmocka_unit_test(parts_give_the_same_lines),
 		cmocka_unit_test(bad_arguments_fail),
+		cmocka_unit_test(a_warm_context_draws_what_a_new_one_draws),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
