@@ -9,7 +9,7 @@ robots: [8]
 seeds: 1-10
 variants:
   - {name: no-lead, firmware: {lead_s: 0}}
-  - {name: guide-stall-on, firmware: {guide_stall_s: 120}}
+  - {name: no-guide-stall, firmware: {guide_stall_s: 0}}
   - {name: no-check-unsure, firmware: {check_unsure_robot_m: 0}}
   - {name: no-check-backoff, firmware: {check_backoff_s: 0}}
   - {name: no-goal-beside-hidden, firmware: {goal_beside_hidden: 0}}

@@ -236,6 +236,7 @@ static struct fw_params thesis_params(void)
 	p.check_unsure_robot_m = 0.0f; /* a turn without the goal is final */
 	p.lead_s = 0.0f;               /* a guide joins where reached */
 	p.rest_s = 0.0f;               /* never rest (thesis: future work) */
+	p.guide_stall_s = 0.0f;        /* a guide waits for the object */
 	return p;
 }
 
