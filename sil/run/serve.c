@@ -83,7 +83,8 @@ static int redirect(const char *log)
 
 	if (null_fd < 0 || dup2(null_fd, STDIN_FILENO) < 0)
 		return -1;
-	close(null_fd);
+	if (null_fd != STDIN_FILENO)
+		close(null_fd);
 	if (log[0] == '\0')
 		return dup2(STDERR_FILENO, STDOUT_FILENO) < 0 ? -1 : 0;
 	fd = open(log, O_WRONLY | O_APPEND | O_CREAT, 0644);
@@ -91,7 +92,8 @@ static int redirect(const char *log)
 		return -1;
 	if (dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0)
 		return -1;
-	close(fd);
+	if (fd > STDERR_FILENO)
+		close(fd);
 	return 0;
 }
 
@@ -112,21 +114,25 @@ static int reply(int out, int status)
 	return 0;
 }
 
-static int run_child(int in, int out, char **fields, int count,
-		     serve_run_fn run, void *ctx)
+static void run_child(int in, int out, char **fields, int count,
+		      serve_run_fn run, void *ctx)
 {
 	const char *log = fields[0];
 	int rc;
 
-	close(in);
-	close(out);
 	signal(SIGPIPE, SIG_DFL);
+	/* The server's pipes go: on 0 and 1 (the usual case) replaced by
+	 * /dev/null and the log, elsewhere closed. */
 	if (redirect(log) != 0) {
 		fprintf(stderr,
 			"sil_run --serve: cannot write the log '%s': %s\n", log,
 			strerror(errno));
 		_exit(STATUS_FAILED);
 	}
+	if (in > STDERR_FILENO)
+		close(in);
+	if (out > STDERR_FILENO)
+		close(out);
 	fields[0] = "sil_run";
 	rc = run(count, fields, ctx);
 	fflush(NULL);
@@ -186,9 +192,8 @@ int serve_requests(int in, int out, serve_run_fn run, void *ctx,
 		/* Buffered output would be written again by the child. */
 		fflush(NULL);
 		pid = fork();
-		if (pid == 0) {
+		if (pid == 0)
 			run_child(in, out, fields, count, run, ctx);
-		}
 		if (pid < 0) {
 			fprintf(stderr, "sil_run --serve: cannot fork: %s\n",
 				strerror(errno));

@@ -26,9 +26,9 @@ typedef int (*serve_run_fn)(int argc, char **argv, void *ctx);
 /*
  * Read requests from fd in until end of input, one a line: LOG, a tab,
  * then the run's arguments separated by tabs. For each, fork; the child
- * closes in and out, appends its stdout and stderr to LOG (created if
- * need be; an empty LOG: both to the server's stderr), reads /dev/null,
- * calls run() and exits with what it returns. When the child has ended,
+ * reads /dev/null, appends its stdout and stderr to LOG (created if need
+ * be; an empty LOG: both to the server's stderr), no longer holds in and
+ * out, calls run() and exits with what it returns. When the child has ended,
  * write one line to fd out: its exit status, or minus the signal that
  * ended it. A request that cannot run (a line too long, no LOG, a LOG
  * that cannot be opened, fork failing) gets status 2 or 3 and a message
