@@ -40,9 +40,11 @@ static void on_signal(int sig)
 /*
  * Ctrl-C and kill only set a flag, from the first instruction on: a signal
  * during start-up (scenario, OSMesa, LCM) is seen before the run and ends
- * it cleanly, never by the default action. SA_RESTART keeps the libraries'
- * system calls from failing with EINTR. A parent may have blocked them;
- * unblock them so a run can always be stopped.
+ * it cleanly, never by the default action. In a run (restart 1)
+ * SA_RESTART keeps the libraries' system calls from failing with EINTR;
+ * the --serve loop (restart 0) wants its wait for a request cut short. In
+ * --serve the flag is also passed on to the run in progress. A parent may
+ * have blocked them; unblock them so a run can always be stopped.
  */
 static void catch_stop_signals(int restart)
 {
