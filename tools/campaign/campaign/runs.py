@@ -175,13 +175,16 @@ class Server:
     def alive(self):
         return self.proc.poll() is None
 
+    @staticmethod
+    def can_take(args, log_path):
+        """A request line cannot hold a tab or a newline."""
+        return not any("\t" in f or "\n" in f for f in [log_path] + args)
+
     def run(self, args, log_path):
-        """Run sil_run ARGS with its output appended to log_path. Returns
-        its exit status (minus a signal's number), or None when the
-        server is gone (stopped, or it failed)."""
+        """Run sil_run ARGS with its output appended to log_path (see
+        can_take()). Returns its exit status (minus a signal's number),
+        or None when the server is gone (stopped, or it failed)."""
         fields = [log_path] + list(args)
-        if any("\t" in f or "\n" in f for f in fields):
-            raise ValueError("a tab or a newline in %r" % fields)
         try:
             self.proc.stdin.write("\t".join(fields) + "\n")
             self.proc.stdin.flush()
@@ -194,8 +197,12 @@ class Server:
             return None
 
     def stopped(self):
-        """Whether the server ended because it was told to stop."""
-        rc = self.proc.poll()
+        """Whether the server, gone, ended because it was told to stop
+        (it may still be exiting: give it a moment)."""
+        try:
+            rc = self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            return False
         return rc in (130, -signal.SIGINT, -signal.SIGTERM)
 
     def close(self):
@@ -255,7 +262,8 @@ def run_one(root, run, sil_run, on_start=None, server=None):
                 "started": time.time()})
     with open(log_path, "w", encoding="utf-8") as log:
         log.write("$ %s\n" % " ".join(cmd))
-    if server is not None:
+    if server is not None and Server.can_take(run["args"] + ["--out", d],
+                                              log_path):
         rc = _run_served(server, run["args"] + ["--out", d], log_path,
                          on_start)
     else:

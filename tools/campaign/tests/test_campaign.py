@@ -283,3 +283,15 @@ class ServedCampaignTest(CampaignTest):
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertEqual(self.served_runs(), 0)
         self.assertEqual(self.seeds_run(), [1, 2])
+
+    def test_a_path_with_a_tab_runs_afresh(self):
+        # A request line cannot carry a tab: such a run starts its own
+        # sil_run, with the same result.
+        with open(os.path.join(self.d, "e\tx.yaml"), "w") as f:
+            f.write("arena: {}\n")
+        camp = self.campaign('scenarios: ["e\\tx.yaml"]\nseeds: 1-2\n')
+        out = os.path.join(self.d, "out")
+        p = self.sil_campaign("run", camp, "--out", out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("2 of 2 runs done, 1 successes", p.stdout)
+        self.assertEqual(self.served_runs(), 0)
