@@ -88,10 +88,10 @@ struct fw_params fw_params_default(void)
 	p.guide_walk_s = 0.0f;
 	p.lead_s = 8.0f;
 	p.lead_max = 1;
-	/* 120 s within 2 m lost the maze; 300 s within 1.5 m did not:
+	/* 120 s within 2 m lost the maze; 300 s within 2 m did not:
 	 * docs/firmware.md */
 	p.guide_stall_s = 300.0f;
-	p.guide_stall_m = 1.5f;
+	p.guide_stall_m = 2.0f;
 
 	/* Issue #10's behaviours: those on by default were measured on
 	 * exp1, exp2 and generated maps (docs/experiments.md, the ablation

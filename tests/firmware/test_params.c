@@ -71,7 +71,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(lead_s, 8.0f);
 	EQ(lead_max, 1);
 	EQ(guide_stall_s, 300.0f);
-	EQ(guide_stall_m, 1.5f);
+	EQ(guide_stall_m, 2.0f);
 	/* Issue #10's behaviours: trail repair, a guide's wait, the
 	 * abandon cap, pushing off walls and wall following to the object
 	 * are off; resting, waiting in the line of sight and keeping the
