@@ -95,9 +95,8 @@ struct fw_params fw_params_default(void)
 
 	/* Issue #10's behaviours: those on by default were measured on
 	 * exp1, exp2 and generated maps (docs/experiments.md, the ablation
-	 * table); pushing off walls (push_wall_m) did worse, and walking to
-	 * the object along walls (seek_follow_share) is not measured yet:
-	 * both off. */
+	 * table); pushing off walls (push_wall_m) and walking to the
+	 * object along walls (seek_follow_share) did worse: both off. */
 	p.rest_s = 30.0f;
 	p.rest_crowd_robots = 3;
 	p.rest_near_frac = 0.5f;

@@ -526,6 +526,29 @@ static void explore_for_goal_follows_a_wall(void **state)
 	assert_true(seen_left > 0 && seen_right > 0);
 }
 
+/* With follow_max_s 5, wall following ends 5 s after entering: still an
+ * arc toward the wall at 4.95 s, and at 5 s exactly a random walk, which
+ * starts with a turn on the spot at turn_pwm (350). */
+static void wall_following_ends_after_follow_max_s(void **state)
+{
+	double t0 = (double)r.fw.params.scan_duration_s;
+	double start = r.hal.time_s;
+
+	(void)state;
+	r.fw.params.follow_share = 1.0f;
+	r.fw.params.follow_max_s = 5.0f;
+	rig_put_guide(&r, GUIDE_CHECK_HOME_OBJECT);
+	rig_at(&r, start + t0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_GOAL);
+	rig_at(&r, start + t0 + 4.95);
+	assert_true((r.hal.left_pwm == -80 && r.hal.right_pwm == 520) ||
+		    (r.hal.left_pwm == 520 && r.hal.right_pwm == -80));
+	rig_at(&r, start + t0 + 5.0);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	assert_true((r.hal.left_pwm == -350 && r.hal.right_pwm == 350) ||
+		    (r.hal.left_pwm == 350 && r.hal.right_pwm == -350));
+}
+
 /* Approaching the goal: steer at it with avoidance, veering toward the
  * middle of a corridor; with the goal out of view, wait. */
 static void approach_goal_steers_to_the_goal(void **state)
@@ -626,6 +649,8 @@ int main(void)
 		cmocka_unit_test_setup(explore_for_goal_turns_away_then_walks,
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_follows_a_wall, setup),
+		cmocka_unit_test_setup(wall_following_ends_after_follow_max_s,
+				       setup),
 		cmocka_unit_test_setup(approach_goal_steers_to_the_goal, setup),
 		cmocka_unit_test_setup(light_and_turn_turns_slowly_in_orange,
 				       setup),
