@@ -262,10 +262,8 @@ def run_one(root, run, sil_run, on_start=None, server=None):
                 "started": time.time()})
     with open(log_path, "w", encoding="utf-8") as log:
         log.write("$ %s\n" % " ".join(cmd))
-    if server is not None and Server.can_take(run["args"] + ["--out", d],
-                                              log_path):
-        rc = _run_served(server, run["args"] + ["--out", d], log_path,
-                         on_start)
+    if server is not None and Server.can_take(cmd[1:], log_path):
+        rc = _run_served(server, cmd[1:], log_path, on_start)
     else:
         rc = _run_fresh(cmd, log_path, on_start)
     result = read_result(root, run)
