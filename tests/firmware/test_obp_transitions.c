@@ -5,6 +5,7 @@
  * row of docs/firmware.md's obp_table it checks, and each time limit is
  * tried exactly at the limit and one tick past it.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -505,6 +506,20 @@ static void check_with_no_goal_for_long_loses_the_trail(void **state)
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST);
 }
 
+/* Push Mode starts its repair clock afresh: a goal last seen long ago,
+ * in an earlier stint, does not lose the trail at the first check. */
+static void push_mode_starts_with_the_goal_just_seen(void **state)
+{
+	(void)state;
+	r.fw.obp.goal_seen_s = 0.0;
+	r.hal.time_s = 1000.0;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	r.fw.obp.repair_after_s = 120.0;
+	see_object_touching();
+	rig_at(&r, 1006.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+}
+
 /* A goal seen restarts the repair clock; trail_repair_s = 0 never
  * repairs. */
 static void goal_seen_keeps_the_trail(void **state)
@@ -662,6 +677,44 @@ static void robots_that_cannot_hide_the_goal_leave_it_occluded(void **state)
 	}
 }
 
+/* The distance the robot estimates for a robot distance_m off, dead
+ * ahead. */
+static float estimated_robot_m(float distance_m)
+{
+	struct percept pc;
+
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, distance_m);
+	percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
+		       &r.hal.frame, 0.0);
+	fake_hal_clear_blobs(&r.hal);
+	assert_true(pc.robot.visible);
+	return pc.robot.distance_m;
+}
+
+/* Only a robot nearer than check_unsure_robot_m can hide the goal: one
+ * estimated exactly at it leaves the goal occluded (push), one a hair
+ * inside makes the check unsure. */
+static void a_robot_at_the_limit_cannot_hide_the_goal(void **state)
+{
+	float at_m = estimated_robot_m(0.5f);
+
+	(void)state;
+	r.fw.params.check_unsure_robot_m = at_m;
+	r.hal.time_s = 100.0;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	robot_in_check_at(100.0 + half_turn_s(), 0.5f);
+	rig_at(&r, 100.0 + turn_end_s());
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+
+	r.fw.params.check_unsure_robot_m = nextafterf(at_m, 10.0f);
+	r.hal.time_s = 200.0;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	robot_in_check_at(200.0 + half_turn_s(), 0.5f);
+	rig_at(&r, 200.0 + turn_end_s());
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSURE, OBP_APPROACH_OBJECT);
+}
+
 /* One check turn from now, with a robot behind at its half way: where
  * it ends. */
 static uint8_t check_with_robot_behind(void)
@@ -785,6 +838,8 @@ int main(void)
 		cmocka_unit_test_setup(rest_ends_in_search, setup_on),
 		cmocka_unit_test_setup(
 			check_with_no_goal_for_long_loses_the_trail, setup_on),
+		cmocka_unit_test_setup(push_mode_starts_with_the_goal_just_seen,
+				       setup_on),
 		cmocka_unit_test_setup(goal_seen_keeps_the_trail, setup_on),
 		cmocka_unit_test_setup(circling_sees_goal_go_behind_the_object,
 				       setup_on),
@@ -796,6 +851,8 @@ int main(void)
 		cmocka_unit_test_setup(
 			robots_that_cannot_hide_the_goal_leave_it_occluded,
 			setup),
+		cmocka_unit_test_setup(a_robot_at_the_limit_cannot_hide_the_goal,
+				       setup),
 		cmocka_unit_test_setup(unsure_checks_are_few, setup),
 		cmocka_unit_test_setup(push_mode_starts_with_no_checks, setup),
 		cmocka_unit_test(every_transition_is_tested),
