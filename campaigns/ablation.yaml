@@ -24,3 +24,4 @@ variants:
   - {name: rest-on, firmware: {rest_s: 30, rest_crowd_robots: 3}}
   - {name: trail-repair-on, firmware: {trail_repair_s: 120}}
   - {name: push-wall-on, firmware: {push_wall_m: 0.45, push_wall_offset_rad: 0.35}}
+  - {name: trail-seek-on, firmware: {trail_seek_m: 0.6, trail_pass_s: 40}}

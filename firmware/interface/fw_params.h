@@ -46,6 +46,10 @@ struct fw_params {
 				    random walk) */
 	float follow_max_s;      /* wall following ends after this long, then
 				    a random walk; 0 = never */
+	float trail_seek_m; /* ours: an explorer looking for the object walks
+			       to a guide in view and on past it once
+			       within this; 0 = guides are not sought */
+	float trail_pass_s; /* ... then ignores guides this long */
 
 	/* What the camera tells apart */
 	float object_reached_frac; /* blue blob this share of the image */

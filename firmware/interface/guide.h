@@ -56,9 +56,11 @@ struct guide_ctx {
 	uint8_t leads;       /* times it led the object on since it stood */
 	double los_clear_s;  /* last tick no robot stood in the line of sight */
 	double follow_end_s; /* wall following ends (follow_max_s > 0) */
-	float object_nearer_m;  /* the object's distance when it last came a
+	float object_nearer_m;   /* the object's distance when it last came a
 				   tenth nearer, since the guide stood ... */
-	double object_nearer_s; /* ... and when */
+	double object_nearer_s;  /* ... and when */
+	double trail_pass_end_s; /* guides are not sought until then */
+	int8_t trail_side;       /* a sought guide is passed on this side */
 };
 
 enum guide_outcome {

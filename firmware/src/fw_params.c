@@ -51,6 +51,10 @@ struct fw_params fw_params_default(void)
 	p.follow_wall_m = 0.5f;
 	p.follow_lost_m = 1.2f;
 	p.follow_turn_rad = 0.6f;
+	/* Explorers walking to guides found doorways on the tuning maps but
+	 * lost experiment 3 (docs/experiments.md): off. */
+	p.trail_seek_m = 0.0f;
+	p.trail_pass_s = 40.0f;
 
 	p.object_reached_frac = 0.8f;
 	p.home_diameter_m = 0.5f;

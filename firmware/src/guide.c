@@ -16,6 +16,10 @@
 /* A doorway's middle: the two side echoes within this of each other. */
 #define DOOR_CENTRED_M 0.15f
 
+/* A sought guide is passed this far to one side, so that the explorer
+ * walks on past it rather than into it and away (ours). */
+#define TRAIL_PASS_OFFSET_M 0.35f
+
 /* The object comes nearer to a guide when its estimated distance drops
  * below this share of what it was when it last came nearer: single
  * frames' noise in the blob's width is smaller. */
@@ -159,6 +163,44 @@ static void explore_act(void *c, const struct fsm_io *io)
 		return;
 	}
 	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);
+}
+
+/* Ours (trail_seek_m > 0): guides stand in doorways and at turns, the
+ * passages a random walk seldom finds. An explorer that sees one walks
+ * to it, passes it on one side and walks straight on, then ignores
+ * guides for trail_pass_s. 1: it steered toward the guide this tick. */
+static int seek_trail(struct guide_ctx *ctx, const struct fsm_io *io)
+{
+	const struct fw_params *p = io->p;
+	const struct percept *pc = io->pc;
+	float aim;
+
+	if (!(p->trail_seek_m > 0.0f) || !pc->guide.visible ||
+	    pc->now_s < ctx->trail_pass_end_s)
+		return 0;
+	/* A turn under way (leaving the object, escaping a wall) ends
+	 * first. */
+	if (ctx->walk.turn_dir != 0 && pc->now_s < ctx->walk.phase_end_s)
+		return 0;
+	if (pc->guide.distance_m <= p->trail_seek_m) {
+		ctx->trail_pass_end_s = pc->now_s + (double)p->trail_pass_s;
+		ctx->trail_side = 0;
+		motion_walk_reset(&ctx->walk, io->rng, p, pc->now_s);
+		return 0;
+	}
+	if (ctx->trail_side == 0)
+		ctx->trail_side = fw_rng_sign(io->rng);
+	aim = pc->guide.bearing_rad -
+	      (float)ctx->trail_side *
+		      atanf(TRAIL_PASS_OFFSET_M / pc->guide.distance_m);
+	motion_steer(p, pc, aim, p->cruise_pwm, 1, io->cmd);
+	return 1;
+}
+
+static void explore_object_act(void *c, const struct fsm_io *io)
+{
+	if (!seek_trail(c, io))
+		explore_act(c, io);
 }
 
 /* The goal in view is within the spacing a guide keeps from it. */
@@ -445,7 +487,7 @@ static const struct fsm_state guide_states[] = {
 		.name = "guide/explore-for-object",
 		.on_entry = explore_entry,
 		.pick_event = object_seen_event,
-		.act = explore_act,
+		.act = explore_object_act,
 	},
 	[GUIDE_APPROACH_OBJECT] = {
 		.name = "guide/approach-object",
@@ -521,6 +563,8 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->abandons = 0;
 	ctx->leads = 0;
 	ctx->los_clear_s = now_s;
+	ctx->trail_pass_end_s = now_s;
+	ctx->trail_side = 0;
 	forget_object_distance(ctx, now_s);
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);

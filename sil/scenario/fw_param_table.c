@@ -46,6 +46,8 @@ const struct fw_param_desc fw_param_table[] = {
 	RADIANS(follow_turn_rad),
 	SHARE(seek_follow_share, 0),
 	SECONDS(follow_max_s, 0),
+	METRES(trail_seek_m, 0),
+	SECONDS(trail_pass_s, 0),
 	SHARE(object_reached_frac, 1),
 	METRES(home_diameter_m, 1),
 	METRES(robot_diameter_m, 1),

@@ -7,6 +7,7 @@
  */
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <setjmp.h>
 #include <cmocka.h>
 
@@ -432,6 +433,73 @@ static void explore_for_object_walks_straight(void **state)
 	assert_int_equal(r.hal.shell, HAL_SHELL_GREEN);
 }
 
+/* Guides off (trail_seek_m 0): a guide in view changes nothing. */
+static void explore_for_object_ignores_guides_when_off(void **state)
+{
+	(void)state;
+	r.fw.params.trail_seek_m = 0.0f;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.3f, 0.128f, 3.0f);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+}
+
+/* Seeking the trail (trail_seek_m 0.6): a guide about 3 m away on the
+ * left is steered at and passed 0.35 m to one side (0.3 -+ about 0.12
+ * rad: the right wheel faster by about 180 or 420 PWM, not by the 300 of
+ * steering straight at it), on the same side tick after tick. */
+static void explore_for_object_walks_to_a_guide(void **state)
+{
+	int diff, i;
+
+	(void)state;
+	r.fw.params.trail_seek_m = 0.6f;
+	r.fw.params.trail_pass_s = 40.0f;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.3f, 0.128f, 3.0f);
+	rig_step(&r, 0.05);
+	diff = r.hal.right_pwm - r.hal.left_pwm;
+	if (!(diff >= 150 && diff <= 230) && !(diff >= 370 && diff <= 450))
+		fail_msg("wheels %d %d: not past the guide on the left",
+			 r.hal.left_pwm, r.hal.right_pwm);
+	assert_true(abs(r.hal.left_pwm + r.hal.right_pwm - 880) <= 2);
+	for (i = 0; i < 10; i++) {
+		rig_step(&r, 0.05);
+		assert_int_equal(r.hal.right_pwm - r.hal.left_pwm, diff);
+	}
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+}
+
+/* Within trail_seek_m of the guide it walks straight on past it, a
+ * fresh straight run of the walk (45 s here), and guides are ignored for
+ * trail_pass_s (40 s), then sought again. */
+static void explore_for_object_passes_the_guide_then_ignores_guides(void **state)
+{
+	double passed_s;
+
+	(void)state;
+	r.fw.params.trail_seek_m = 0.6f;
+	r.fw.params.trail_pass_s = 40.0f;
+	r.fw.params.walk_straight_min_s = 45.0f;
+	r.fw.params.walk_straight_max_s = 45.0f;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_at(&r, r.hal.time_s + 30.0);
+	wheels(440, 440);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.3f, 0.128f, 0.5f);
+	rig_step(&r, 0.05);
+	wheels(440, 440);
+	passed_s = r.hal.time_s;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.3f, 0.128f, 3.0f);
+	/* The walk's run before the pass would have ended 15 s after it. */
+	rig_at(&r, passed_s + 15.2);
+	wheels(440, 440);
+	rig_at(&r, passed_s + 39.9);
+	wheels(440, 440);
+	rig_at(&r, passed_s + 40.1);
+	assert_true(r.hal.right_pwm > r.hal.left_pwm + 150);
+}
+
 /* Unlike Push Mode's, Guide Mode's approach keeps cruise speed. */
 static void guide_approach_keeps_its_speed(void **state)
 {
@@ -641,6 +709,13 @@ int main(void)
 		cmocka_unit_test_setup(a_new_state_acts_at_once, setup),
 		cmocka_unit_test_setup(unknown_state_stops, setup),
 		cmocka_unit_test_setup(explore_for_object_walks_straight, setup),
+		cmocka_unit_test_setup(explore_for_object_ignores_guides_when_off,
+				       setup),
+		cmocka_unit_test_setup(explore_for_object_walks_to_a_guide,
+				       setup),
+		cmocka_unit_test_setup(
+			explore_for_object_passes_the_guide_then_ignores_guides,
+			setup),
 		cmocka_unit_test_setup(guide_approach_keeps_its_speed, setup),
 		cmocka_unit_test_setup(
 			guide_approach_turns_toward_the_last_sighting, setup),

@@ -90,6 +90,8 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(push_wall_offset_rad, 0.0f);
 	EQ(seek_follow_share, 0.0f);
 	EQ(follow_max_s, 0.0f);
+	EQ(trail_seek_m, 0.0f);
+	EQ(trail_pass_s, 40.0f);
 }
 
 /* Thesis Table 4.1, rows IR1..IR9, columns Motor 1 and Motor 2. */
