@@ -25,3 +25,5 @@ variants:
   - {name: trail-repair-on, firmware: {trail_repair_s: 120}}
   - {name: push-wall-on, firmware: {push_wall_m: 0.45, push_wall_offset_rad: 0.35}}
   - {name: trail-seek-on, firmware: {trail_seek_m: 0.6, trail_pass_s: 40}}
+  - {name: push-unseen-on, firmware: {push_unseen_s: 60}}
+  - {name: push-goal-on, firmware: {push_goal_gain: 1.0}}

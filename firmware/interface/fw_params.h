@@ -151,6 +151,16 @@ struct fw_params {
 				     may hide the goal; 0 = never */
 	uint8_t check_unsure_max;   /* ... at most this many after coming
 				     to the object, then push anyway */
+	float push_goal_gain;       /* a pusher whose check saw the goal
+				     beside the object aims this share of
+				     the angle between them off the
+				     object's centre, toward the goal: the
+				     push turns the object to it; 0 = aim
+				     at the centre (OBP) */
+	float push_unseen_s;        /* a check turn that saw no goal, with
+				     none seen this long, circles the object
+				     to find one instead of pushing: a wall
+				     may hide it; 0 = push (OBP) */
 	uint8_t keep_goal;          /* 1: a circling pusher that sees the goal
 				     slip behind the object approaches there
 				     at once; 0 = circle the drawn time */

@@ -36,10 +36,12 @@ enum obp_event {
 	OBP_EV_GOAL_HIDDEN, /* circling, the goal slipped behind it */
 	OBP_EV_GOAL_UNSURE, /* no goal in the turn, but a robot behind
 				  may hide it */
+	OBP_EV_GOAL_UNSEEN, /* no goal in the turn, nor for long before:
+				  a wall may hide it */
 	OBP_EVENT_COUNT
 };
 
-#define OBP_TRANSITION_COUNT 18
+#define OBP_TRANSITION_COUNT 19
 
 extern const struct fsm_table obp_table;
 
@@ -55,10 +57,13 @@ struct obp_ctx {
 	int8_t circle_dir;       /* +1 keep the object on the left, -1 right */
 	int8_t goal_side; /* the goal last seen left (+1) or right (-1) of the
 			     object, 0 not yet */
-	double robot_behind_s; /* last time, in a check turn, a robot near
-				   on the far side from the object */
-	uint8_t checks_here;   /* checks since it came to the object (the
-				   last search or circle) */
+	double robot_behind_s;     /* last time, in a check turn, a robot
+				      near on the far side from the object */
+	uint8_t checks_here;       /* checks since it came to the object
+				      (the last search or circle) */
+	float goal_off_object_rad; /* in the last check, the goal seen
+				      beside the object: its bearing less
+				      the object's (left positive); 0 none */
 };
 
 enum obp_outcome {

@@ -111,6 +111,8 @@ struct fw_params fw_params_default(void)
 	p.keep_goal = 1;
 	p.check_unsure_robot_m = 1.5f;
 	p.check_unsure_max = 1;
+	p.push_unseen_s = 0.0f;
+	p.push_goal_gain = 0.0f;
 	p.push_wall_m = 0.0f;
 	p.seek_follow_share = 0.0f;
 	p.follow_max_s = 0.0f;

@@ -41,6 +41,7 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_TRAIL_LOST] = "trail-lost",
 	[OBP_EV_GOAL_HIDDEN] = "goal-hidden",
 	[OBP_EV_GOAL_UNSURE] = "goal-unsure",
+	[OBP_EV_GOAL_UNSEEN] = "goal-unseen",
 };
 
 /* docs/firmware.md, "Push Mode": one row a line, as
@@ -65,6 +66,7 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST },
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT },
 	{ OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSURE, OBP_APPROACH_OBJECT },
+	{ OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSEEN, OBP_MOVE_AROUND_OBJECT },
 };
 /* clang-format on */
 
@@ -232,6 +234,13 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	if (ctx->robot_behind_s >= ctx->rec.entered_s &&
 	    ctx->checks_here <= io->p->check_unsure_max)
 		return OBP_EV_GOAL_UNSURE;
+	/* The object hides the goal only from where the goal was in view a
+	 * moment before. With none in view for long, a wall may hide it:
+	 * pushed from here, the object goes where no goal is. Circle it
+	 * until the goal comes out from behind it (row 16). */
+	if (io->p->push_unseen_s > 0.0f &&
+	    io->pc->now_s - ctx->goal_seen_s > (double)io->p->push_unseen_s)
+		return OBP_EV_GOAL_UNSEEN;
 	return OBP_EV_GOAL_OCCLUDED;
 }
 
@@ -242,6 +251,7 @@ static void check_entry(void *c, const struct fsm_io *io)
 	(void)io;
 	if (ctx->checks_here < UINT8_MAX)
 		ctx->checks_here++;
+	ctx->goal_off_object_rad = 0.0f;
 }
 
 /* Back off first (check_backoff_s), then a full turn: from farther off
@@ -283,6 +293,7 @@ static uint8_t push_event(const void *c, const struct fsm_io *io)
 
 static void push_act(void *c, const struct fsm_io *io)
 {
+	const struct obp_ctx *ctx = c;
 	const struct percept *pc = io->pc;
 
 	if (!pc->object.visible) {
@@ -291,11 +302,14 @@ static void push_act(void *c, const struct fsm_io *io)
 	}
 	/* Beside a wall, aim at the object's wall side: the push then has a
 	 * part away from the wall and slides the object off it, where a
-	 * push at its centre would press it on. */
+	 * push at its centre would press it on. The goal seen beside the
+	 * object in the check: aim at the object's goal side, so the push
+	 * turns the object toward the goal, not past it. */
 	motion_steer(io->p, pc,
 		     pc->object.bearing_rad +
 			     (float)motion_near_wall_side(io->p, pc) *
-				     io->p->push_wall_offset_rad,
+				     io->p->push_wall_offset_rad +
+			     io->p->push_goal_gain * ctx->goal_off_object_rad,
 		     io->p->push_pwm, 0, io->cmd);
 }
 
@@ -527,6 +541,7 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	ctx->goal_side = 0;
 	ctx->robot_behind_s = -1.0;
 	ctx->checks_here = 0;
+	ctx->goal_off_object_rad = 0.0f;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 
@@ -543,8 +558,13 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 	if (pc->goal.visible) {
 		ctx->goal_seen_s = pc->now_s;
 		ctx->goal_side = goal_side_of_object(ctx, p, pc);
-		if (goal_by_object(pc))
+		if (goal_by_object(pc)) {
 			ctx->goal_by_object_s = pc->now_s;
+			if (ctx->rec.state == OBP_CHECK_FOR_GOAL)
+				ctx->goal_off_object_rad =
+					pc->goal.bearing_rad -
+					pc->object.bearing_rad;
+		}
 	}
 	if (robot_behind(ctx, p, pc))
 		ctx->robot_behind_s = pc->now_s;

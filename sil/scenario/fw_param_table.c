@@ -94,6 +94,8 @@ const struct fw_param_desc fw_param_table[] = {
 	SWITCH(keep_goal),
 	METRES(check_unsure_robot_m, 0),
 	ROW(check_unsure_max, FW_PARAM_UINT8, 0, 255, 0, " checks"),
+	SECONDS(push_unseen_s, 0),
+	ROW(push_goal_gain, FW_PARAM_FLOAT, 0, 2, 0, ""),
 	METRES(push_wall_m, 0),
 	RADIANS(push_wall_offset_rad),
 };

@@ -248,6 +248,38 @@ static void push_aims_at_the_wall_side(void **state)
 	wheels(440, 440); /* off */
 }
 
+/* The goal seen beside the object in the check (an orange blob at px
+ * 110..113, just right of the object's px 20..107): its bearing is 48 px
+ * = 22.5 degrees = pi/8 right of the object's. With push_goal_gain 1 the
+ * push aims that far right of the object's centre, 500 PWM/rad x pi/8 =
+ * 196 of steering; with 0.5 half of it. The next check, without the goal
+ * beside the object, pushes straight again. */
+static void push_aims_toward_the_goal_seen_beside_the_object(void **state)
+{
+	(void)state;
+	r.fw.params.push_goal_gain = 1.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	centred_blob(HAL_COLOUR_BLUE, 88);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 110, 113);
+	rig_step(&r, 0.05);
+	assert_int_equal(r.fw.obp.rec.state, OBP_CHECK_FOR_GOAL);
+	fake_hal_clear_blobs(&r.hal);
+	centred_blob(HAL_COLOUR_BLUE, 88);
+	rig_touch_front(&r);
+	rig_at(&r, 6.0);
+	assert_int_equal(r.fw.obp.rec.state, OBP_PUSH_OBJECT);
+	wheels_near(636, 244);
+	r.fw.params.push_goal_gain = 0.5f;
+	rig_step(&r, 0.05);
+	wheels_near(538, 342);
+
+	rig_at(&r, 6.0 + 12.05); /* push_check_s: a new check */
+	assert_int_equal(r.fw.obp.rec.state, OBP_CHECK_FOR_GOAL);
+	rig_at(&r, 6.0 + 12.05 + 6.0);
+	assert_int_equal(r.fw.obp.rec.state, OBP_PUSH_OBJECT);
+	wheels(440, 440);
+}
+
 /* Move Around: backs off for move_around_backoff_s (1 s), then circles
  * with the object move_around_bearing_rad (0.4) off-centre, and turns away
  * while the object is wider than move_around_max_frac (0.7). */
@@ -698,6 +730,9 @@ int main(void)
 		cmocka_unit_test_setup(check_for_goal_backs_off_first, setup),
 		cmocka_unit_test_setup(push_drives_into_the_object, setup),
 		cmocka_unit_test_setup(push_aims_at_the_wall_side, setup),
+		cmocka_unit_test_setup(
+			push_aims_toward_the_goal_seen_beside_the_object,
+			setup),
 		cmocka_unit_test_setup(move_around_backs_off_then_circles,
 				       setup),
 		cmocka_unit_test_setup(move_around_side_is_drawn, setup),

@@ -46,11 +46,12 @@ static void reset_starts_afresh(void **state)
 	assert_true(rec.entered_s == 7.0);
 	assert_int_equal(rec.last_transition, FSM_NO_TRANSITION);
 	assert_int_equal(rec.transition_count, 0);
-	/* The last row of a table is found too (an unsure check's row). */
+	/* The last row of a table is found too (a check that saw no goal
+	 * for long: circle the object). */
 	fsm_reset(&rec, OBP_CHECK_FOR_GOAL, 0.0);
-	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_GOAL_UNSURE, 1.0),
+	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_GOAL_UNSEEN, 1.0),
 			 OBP_TRANSITION_COUNT - 1);
-	assert_int_equal(rec.state, OBP_APPROACH_OBJECT);
+	assert_int_equal(rec.state, OBP_MOVE_AROUND_OBJECT);
 }
 
 static void unknown_event_changes_nothing(void **state)

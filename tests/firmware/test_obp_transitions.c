@@ -49,6 +49,15 @@ static void stays(uint8_t state)
 	assert_int_equal(r.fw.mode.rec.state, MODE_PUSH);
 }
 
+/* A check that began at entered_s, judged at at_s: the event it ends
+ * with and the state it leads to. */
+static void check_ends(double entered_s, double at_s, uint8_t event, uint8_t to)
+{
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, entered_s);
+	rig_at(&r, at_s);
+	expect(OBP_CHECK_FOR_GOAL, event, to);
+}
+
 /* Fig. 2.3: Search Object --object seen--> Approach Object (row 0). */
 static void search_sees_object(void **state)
 {
@@ -498,12 +507,8 @@ static void check_with_no_goal_for_long_loses_the_trail(void **state)
 	r.fw.obp.repair_after_s = 120.0;
 	see_object_touching();
 	/* Each check: 2.5 s back, a 2.7 s turn. */
-	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 114.0);
-	rig_at(&r, 120.0);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
-	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 120.0);
-	rig_at(&r, 126.0);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST);
+	check_ends(114.0, 120.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	check_ends(120.0, 126.0, OBP_EV_TRAIL_LOST, OBP_TRAIL_LOST);
 }
 
 /* Push Mode starts its repair clock afresh: a goal last seen long ago,
@@ -533,14 +538,10 @@ static void goal_seen_keeps_the_trail(void **state)
 	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
 	fake_hal_clear_blobs(&r.hal);
 	see_object_touching();
-	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 200.0);
-	rig_at(&r, 206.0);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	check_ends(200.0, 206.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 
 	r.fw.params.trail_repair_s = 0.0f;
-	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 1000.0);
-	rig_at(&r, 1006.0);
-	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	check_ends(1000.0, 1006.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 }
 
 /* The object 1 m off, 0.35 rad left: it spans px 0..47. */
@@ -565,6 +566,53 @@ static void circling_sees_goal_go_behind_the_object(void **state)
 	fake_hal_clear_blobs(&r.hal);
 	see_object_while_circling();
 	rig_at(&r, 1.6);
+	expect(OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT);
+}
+
+/* "Beside the object" is within 6 px of either edge of its span (here
+ * px 60..100): a goal starting at px 106 or ending at px 54 is beside
+ * it, one starting at 107 or ending at 53 is not. Circling, a goal seen
+ * beside it and gone the next tick went behind it (row 16). */
+static int goal_beside_then_gone(uint16_t first_px, uint16_t last_px)
+{
+	double t = r.hal.time_s;
+
+	rig_put_obp(&r, OBP_MOVE_AROUND_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 60, 100);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, first_px, last_px);
+	rig_at(&r, t + 1.5);
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_BLUE, 60, 100);
+	rig_at(&r, t + 1.55);
+	return r.fw.obp.rec.state == OBP_APPROACH_OBJECT;
+}
+
+static void beside_the_object_is_within_six_pixels(void **state)
+{
+	(void)state;
+	assert_true(goal_beside_then_gone(106, 109));
+	assert_false(goal_beside_then_gone(107, 110));
+	assert_true(goal_beside_then_gone(50, 54));
+	assert_false(goal_beside_then_gone(49, 53));
+}
+
+/* A goal seen beside the object in the very tick circling begins (with
+ * goal_beside_hidden 0 that sighting is what starts it, row 6), and gone
+ * the next tick, went behind the object: approach (row 16). */
+static void goal_hidden_as_circling_begins(void **state)
+{
+	(void)state;
+	r.fw.params.goal_beside_hidden = 0;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	see_object_while_circling(); /* px 0..47 */
+	rig_touch_front(&r);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 50, 53);
+	rig_step(&r, 0.05);
+	expect(OBP_PUSH_OBJECT, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_while_circling();
+	rig_step(&r, 0.05);
 	expect(OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT);
 }
 
@@ -796,6 +844,41 @@ static void push_mode_starts_with_no_checks(void **state)
 	assert_int_equal(check_with_robot_behind(), OBP_APPROACH_OBJECT);
 }
 
+/* obp_table row 18 (push_unseen_s 60, off by default): the object hides
+ * the goal only from where the goal was in view just before. A check
+ * turn that saw no goal, with none seen for more than 60 s in Push Mode,
+ * circles the object instead of pushing (a wall may hide the goal);
+ * exactly 60 s still pushes (row 4). */
+static void a_check_with_no_goal_for_long_circles(void **state)
+{
+	(void)state;
+	r.fw.params.push_unseen_s = 60.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL); /* Push Mode from t = 0 */
+	see_object_touching();
+	/* Each check: 2.5 s back, a 2.7 s turn. */
+	check_ends(54.0, 60.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	check_ends(54.2, 60.2, OBP_EV_GOAL_UNSEEN, OBP_MOVE_AROUND_OBJECT);
+}
+
+/* A goal in view restarts that clock, and push_unseen_s 0 pushes after
+ * any time without one (Chen et al.'s OBP). */
+static void a_goal_seen_lets_the_check_push(void **state)
+{
+	(void)state;
+	r.fw.params.push_unseen_s = 60.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 100.0);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
+	rig_at(&r, 100.05);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_touching();
+	check_ends(153.0, 159.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+
+	r.fw.params.push_unseen_s = 0.0f;
+	check_ends(1000.0, 1006.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -843,6 +926,9 @@ int main(void)
 		cmocka_unit_test_setup(goal_seen_keeps_the_trail, setup_on),
 		cmocka_unit_test_setup(circling_sees_goal_go_behind_the_object,
 				       setup_on),
+		cmocka_unit_test_setup(beside_the_object_is_within_six_pixels,
+				       setup),
+		cmocka_unit_test_setup(goal_hidden_as_circling_begins, setup),
 		cmocka_unit_test_setup(circling_keeps_circling_otherwise,
 				       setup_on),
 		/* Last: it reads what the tests above covered. */
@@ -855,6 +941,9 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(unsure_checks_are_few, setup),
 		cmocka_unit_test_setup(push_mode_starts_with_no_checks, setup),
+		cmocka_unit_test_setup(a_check_with_no_goal_for_long_circles,
+				       setup),
+		cmocka_unit_test_setup(a_goal_seen_lets_the_check_push, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

@@ -1,7 +1,7 @@
 """The figures of sil_campaign summary, drawn with matplotlib (Agg):
 time to Home and guide-phase time as box plots per robot count (one panel
 per scenario, one colour per variant), success rate with its Wilson 95 %
-interval."""
+interval, and how each run ended (Home, or where the object was left)."""
 
 import math
 import os
@@ -151,6 +151,48 @@ def _success(table, path):
     plt.close(fig)
 
 
+# How a run ended, bottom to top: summary.group_stats()'s counts.
+ENDINGS = (("successes", "Home", "#2ca02c"),
+           ("left_never_moved", "never moved", "#7f7f7f"),
+           ("left_in_the_open", "left in the open", "#1f77b4"),
+           ("left_against_a_wall", "left against a wall", "#ff7f0e"),
+           ("left_in_a_corner", "left in a corner", "#d62728"))
+
+
+def _endings(table, path):
+    scenarios, robots, variants = _layout(table)
+    by = {(g["scenario"], g["robots"], g["variant"]): g for g in table}
+    fig, axes = _panels(len(scenarios), "How the runs ended: Home, or "
+                        "where the object was left")
+    for ax, scen in zip(axes, scenarios):
+        bars = [(n, v) for n in robots[scen] for v in variants
+                if (scen, n, v) in by and by[(scen, n, v)]["done"]]
+        bottom = [0.0] * len(bars)
+        for field, label, colour in ENDINGS:
+            shares = [100.0 * by[(scen, n, v)][field] /
+                      by[(scen, n, v)]["done"] for n, v in bars]
+            ax.bar(range(len(bars)), shares, bottom=bottom, color=colour,
+                   label=label, width=0.7)
+            bottom = [b + x for b, x in zip(bottom, shares)]
+        ax.set_xticks(range(len(bars)))
+        ax.set_xticklabels(["%s\n%s" % (_robot_label(n), v)
+                            for n, v in bars], fontsize=7)
+        for i, (n, v) in enumerate(bars):
+            ax.annotate("n=%d" % by[(scen, n, v)]["done"], (i, 100),
+                        xytext=(0, 2), textcoords="offset points",
+                        ha="center", fontsize=7)
+        ax.set_ylim(0, 108)
+        ax.set_xlabel("robots / variant")
+        ax.set_ylabel("share of finished runs (%)")
+        ax.set_title(scen)
+    handles = [Patch(facecolor=c, label=label) for _, label, c in ENDINGS]
+    fig.legend(handles=handles, loc="lower center", ncol=len(ENDINGS),
+               fontsize=8)
+    fig.tight_layout(rect=(0, 0.08, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def draw_all(root, table):
     """Write DIR/figures/*.png; return [(title, path relative to root)]."""
     d = os.path.join(root, "figures")
@@ -169,4 +211,7 @@ def draw_all(root, table):
            "took its place", "guide phase (s)", "no run with guides", p)
     out.append(("Guide-phase time per robot count",
                 os.path.relpath(p, root)))
+    p = os.path.join(d, "endings.png")
+    _endings(table, p)
+    out.append(("How the runs ended", os.path.relpath(p, root)))
     return out

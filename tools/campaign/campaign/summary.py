@@ -6,6 +6,7 @@ import json
 import math
 import os
 
+from . import outcome
 from . import runs as runs_mod
 from . import stats
 
@@ -14,12 +15,15 @@ RUN_COLUMNS = ["run", "scenario", "scenario_path", "robots", "variant",
                "time_to_home_s", "sim_time_s", "guide_phase_s", "guides",
                "guide_positions", "interrupted", "time_limit_s",
                "wall_time_s", "real_time_factor", "robots_final",
-               "firmware_preset"]
+               "firmware_preset", "object_moved_m", "object_first_moved_s",
+               "object_end_x", "object_end_y", "object_gap_m",
+               "object_end"]
 GROUP_COLUMNS = ["scenario", "robots", "variant", "runs", "done", "failed",
                  "missing", "successes", "success_rate", "success_ci_lo",
                  "success_ci_hi", "time_median_s", "time_q1_s",
                  "time_q3_s", "time_best_s", "guide_phase_median_s",
-                 "guides_median"]
+                 "guides_median", "left_never_moved", "left_in_the_open",
+                 "left_against_a_wall", "left_in_a_corner"]
 
 
 def _cell(v):
@@ -38,6 +42,7 @@ def collect(root):
     """One row (dict) per planned run, with its state and result."""
     doc = runs_mod.load_folder(root)
     rows = []
+    scenarios = {}
     for run in doc["runs"]:
         state, result = runs_mod.state_of(root, run)
         status = runs_mod.read_status(root, run) or {}
@@ -65,6 +70,10 @@ def collect(root):
                 "wall_time_s": result["wall_time_s"],
                 "real_time_factor": result["real_time_factor"],
                 "robots_final": result["robots_final"]})
+            row.update(outcome.of_run(
+                os.path.join(runs_mod.run_dir(root, run), "object.csv"),
+                outcome.load_scenario(run["scenario"], scenarios),
+                result["success"]))
         for name, value in run["firmware"].items():
             row["fw." + name] = value
         rows.append(row)
@@ -92,6 +101,7 @@ def group_stats(key, members):
               if r["guide_phase_s"] is not None]
     q1, med, q3 = stats.quartiles(times)
     lo, hi = stats.wilson(len(ok), len(done))
+    left = [r.get("object_end") for r in done if not r["success"]]
     return {
         "scenario": key[0], "robots": key[1], "variant": key[2],
         "runs": len(members), "done": len(done),
@@ -105,6 +115,10 @@ def group_stats(key, members):
         "time_best_s": min(times) if times else float("nan"),
         "guide_phase_median_s": stats.median(phases),
         "guides_median": stats.median([r["guides"] for r in done]),
+        "left_never_moved": left.count("never moved"),
+        "left_in_the_open": left.count("in the open"),
+        "left_against_a_wall": left.count("against a wall"),
+        "left_in_a_corner": left.count("in a corner"),
         "times": times, "phases": phases}
 
 
@@ -164,12 +178,36 @@ def markdown(doc, table, rows, figures):
     unsuccessful = [r for r in rows
                     if r["state"] == "done" and not r["success"]]
     if unsuccessful:
+        out += ["", "## Where the object was left", "",
+                "In the runs that did not reach Home: never moved (never "
+                "pushed %g m from its start), or its rim left within "
+                "%g m of one wall or block, of two at an angle (a corner), "
+                "or of none." % (outcome.MOVED_M, outcome.TOUCH_M), "",
+                "| scenario | robots | variant | not Home | never moved | "
+                "in the open | against a wall | in a corner |",
+                "|---|---:|---|---:|---:|---:|---:|---:|"]
+        for g in table:
+            lost = g["done"] - g["successes"]
+            if lost:
+                out.append("| %s | %s | %s | %d | %d | %d | %d | %d |" % (
+                    g["scenario"], "default" if g["robots"] is None
+                    else g["robots"], g["variant"], lost,
+                    g["left_never_moved"], g["left_in_the_open"],
+                    g["left_against_a_wall"], g["left_in_a_corner"]))
         out += ["", "## Runs that did not reach Home", "",
                 "Each links its replay: open it in a browser to watch the "
                 "run (docs/replay.md).", ""]
         for r in unsuccessful:
-            out.append("- [`%s`](runs/%s/replay.html): stopped at %s s"
-                       % (r["run"], r["run"], _num(r["sim_time_s"])))
+            where = ""
+            if r.get("object_end"):
+                where = "; the object pushed %.1f m, left %s at " \
+                        "(%.2f, %.2f)" % (r["object_moved_m"],
+                                          r["object_end"],
+                                          r["object_end_x"],
+                                          r["object_end_y"])
+            out.append("- [`%s`](runs/%s/replay.html): stopped at %s s%s"
+                       % (r["run"], r["run"], _num(r["sim_time_s"]),
+                          where))
     if rows:
         out += ["", "Every run's replay is `runs/<run>/replay.html`."]
     if missing:

@@ -4,7 +4,9 @@ a small parameter set; a run writes a result.json whose success and time
 follow from the seed (success when the seed is odd, at 100 * seed s).
 FAKE_FAIL_SEED makes that seed exit 3 without results; FAKE_HANG_SEED
 makes that seed wait for SIGINT (then exit 130, results marked
-interrupted). Every run appends its seed to $FAKE_LOG. With FAKE_SERVE
+interrupted). Each run writes an object.csv: the object pushed from
+(1, 1) to (3.78, 1) for an even seed, to (2, 1.5) for an odd one. Every
+run appends its seed to $FAKE_LOG. With FAKE_SERVE
 set, --help names --serve and --serve serves runs as sil_run --serve does
 (each a child process, stops passed on), noting each in $FAKE_SERVE_LOG."""
 import json
@@ -99,6 +101,11 @@ r = {"scenario": args[0], "seed": seed,
                                               "positions": []},
      "wall_time_s": 0.01, "real_time_factor": 1000.0, "robots_final": [],
      "time_limit_s": until, "firmware_preset": preset, "firmware": params}
+# The object from (1, 1): even seeds leave it against the side of a
+# 4 m wide arena, odd ones in the open.
+end = (3.78, 1.0) if seed % 2 == 0 else (2.0, 1.5)
+with open(os.path.join(out, "object.csv"), "w") as f:
+    f.write("t,x,y\n0,1,1\n%g,%g,%g\n" % ((r["sim_time_s"],) + end))
 with open(os.path.join(out, "result.json"), "w") as f:
     json.dump(r, f)
 print("fake: done")

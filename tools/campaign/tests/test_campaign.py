@@ -21,7 +21,7 @@ class CampaignTest(unittest.TestCase):
         self.tmp = tempfile.TemporaryDirectory()
         self.d = self.tmp.name
         with open(os.path.join(self.d, "exp.yaml"), "w") as f:
-            f.write("arena: {}\n")
+            f.write("arena: {width: 4, height: 3}\n")
         self.log = os.path.join(self.d, "fake.log")
         self.env = dict(os.environ, FAKE_LOG=self.log)
 
@@ -96,7 +96,7 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(wide["fw.guide_spacing_m"], "5")
         self.assertEqual(wide["fw.cruise_pwm"], "440")
         for name in ("time_to_home.png", "success_rate.png",
-                     "guide_phase.png"):
+                     "guide_phase.png", "endings.png"):
             with open(os.path.join(out, "figures", name), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
         with open(os.path.join(out, "summary.md")) as f:
@@ -105,7 +105,16 @@ class CampaignTest(unittest.TestCase):
                       md)
         # Seed 2 never reaches Home: its replay is one click away.
         self.assertIn("- [`exp-r2-ours-s2`](runs/exp-r2-ours-s2/replay.html)"
-                      ": stopped at 250.0 s", md)
+                      ": stopped at 250.0 s; the object pushed 2.8 m, left "
+                      "against a wall at (3.78, 1.00)", md)
+        # Seed 2 left the object against the arena's side, seed 3 in the
+        # open (fake_sil_run.py).
+        self.assertIn("| exp | 2 | ours | 2 | 0 | 1 | 1 | 0 |", md)
+        self.assertEqual((rows[0]["left_in_the_open"],
+                          rows[0]["left_against_a_wall"]), ("1", "1"))
+        s1 = [r for r in runs if r["run"] == "exp-r2-ours-s1"][0]
+        self.assertEqual(s1["object_end"], "home")
+        self.assertEqual(s1["object_first_moved_s"], "100.0")
         p = self.sil_campaign("status", out)
         self.assertIn("done        12 (4 successes)", p.stdout)
 
@@ -288,7 +297,7 @@ class ServedCampaignTest(CampaignTest):
         # A request line cannot carry a tab: such a run starts its own
         # sil_run, with the same result.
         with open(os.path.join(self.d, "e\tx.yaml"), "w") as f:
-            f.write("arena: {}\n")
+            f.write("arena: {width: 4, height: 3}\n")
         camp = self.campaign('scenarios: ["e\\tx.yaml"]\nseeds: 1-2\n')
         out = os.path.join(self.d, "out")
         p = self.sil_campaign("run", camp, "--out", out)
