@@ -175,7 +175,8 @@ static void contact_turns_away_from_the_nearer_side(void **state)
 }
 
 /* At a wall, with walk_room_bias 1, always toward the roomier side; no
- * echo counts as 4 m of room, a 0 cm echo as none. */
+ * echo counts as 4 m of room, a 0 cm echo as none. The front IR seeing
+ * more on one side without touching (below ir_contact) does not decide. */
 static void wall_ahead_turns_toward_room(void **state)
 {
 	static const int16_t sides[][2] = {
@@ -196,6 +197,8 @@ static void wall_ahead_turns_toward_room(void **state)
 			sonar[HAL_SONAR_FRONT] = 20;
 			sonar[HAL_SONAR_LEFT_90] = sides[i][0];
 			sonar[HAL_SONAR_RIGHT_90] = sides[i][1];
+			ir[HAL_IR_FRONT_LEFT] = n % 2 ? 1500 : 100;
+			ir[HAL_IR_FRONT_RIGHT] = n % 2 ? 100 : 1500;
 			sense(0.05);
 			motion_random_walk(&walk, &rng, &p, &pc, &cmd);
 			if (left_expected[i])
