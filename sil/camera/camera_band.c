@@ -26,20 +26,22 @@ static int saturated(const uint8_t *p)
 void camera_band_reduce(const uint8_t *band, size_t stride_px, uint16_t width,
 			uint16_t rows, uint8_t *line)
 {
-	const uint8_t *row = band + (size_t)(rows / 2) * stride_px * 4;
+	size_t stride = stride_px * 4;
+	const uint8_t *mid = band + (size_t)(rows / 2) * stride;
 	uint16_t x, r;
 
-	for (x = 0; x < width; x++)
-		memcpy(line + (size_t)x * 3, row + (size_t)x * 4, 3);
-	/* Row by row from the top, in memory order: the last saturated
-	 * pixel written into a column is its lowest. */
-	for (r = rows; r-- > 0;) {
-		row = band + (size_t)r * stride_px * 4;
-		for (x = 0; x < width; x++) {
-			const uint8_t *p = row + (size_t)x * 4;
+	/* Column by column from the bottom row: the first saturated pixel
+	 * is the lowest, and nothing above it need be looked at. */
+	for (x = 0; x < width; x++) {
+		const uint8_t *p = band + (size_t)x * 4;
+		const uint8_t *pick = mid + (size_t)x * 4;
 
-			if (saturated(p))
-				memcpy(line + (size_t)x * 3, p, 3);
+		for (r = 0; r < rows; r++, p += stride) {
+			if (saturated(p)) {
+				pick = p;
+				break;
+			}
 		}
+		memcpy(line + (size_t)x * 3, pick, 3);
 	}
 }

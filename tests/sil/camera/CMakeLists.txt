@@ -2,7 +2,7 @@
 # They classify pixels with the segmentation's own classifier (hal_common).
 # libOSMesa leaks a little per context (osmesa.lsan.supp says what); the
 # suppression covers only allocations made inside libOSMesa.
-foreach(part colours geometry rig)
+foreach(part band colours geometry rig)
   khepera_test(test_camera_${part} test_camera_${part}.c camera_test_scene.c
                LIBS sil_camera hal_common)
   khepera_c11(test_camera_${part})

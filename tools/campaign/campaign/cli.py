@@ -1,11 +1,11 @@
-"""sil_campaign's verbs: run, summary, status (docs/campaigns.md)."""
+"""sil_campaign's verbs: run, summary, compare, status (docs/campaigns.md)."""
 
 import argparse
 import os
 import shutil
 import sys
 
-from . import local, runs as runs_mod, slurm, spec, summary
+from . import compare, local, runs as runs_mod, slurm, spec, summary
 
 EXIT_OK, EXIT_FAILED_RUNS, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -103,6 +103,23 @@ def parser():
     s.add_argument("dir", metavar="DIR")
     s.add_argument("--no-figures", action="store_true",
                    help="only the CSV and Markdown files")
+    c = sub.add_parser(
+        "compare", help="two campaigns (or variants) run by run",
+        description="Pair the finished runs of DIR_A and DIR_B by "
+        "scenario, robot count and seed, and print (as Markdown) per "
+        "scenario x robots and for all pairs: both sides' successes, the "
+        "pairs only one side brought Home, the exact sign test's p-value "
+        "on those, both sides' median times and the median of the paired "
+        "time differences. DIR_A and DIR_B may be one folder with "
+        "--variant-a and --variant-b naming two of its variants.")
+    c.add_argument("dir_a", metavar="DIR_A")
+    c.add_argument("dir_b", metavar="DIR_B")
+    c.add_argument("--variant-a", metavar="NAME", help="DIR_A's variant "
+                   "(needed when it holds more than one)")
+    c.add_argument("--variant-b", metavar="NAME", help="DIR_B's variant "
+                   "(likewise)")
+    c.add_argument("--out", metavar="FILE", help="also write the table "
+                   "to FILE")
     st = sub.add_parser(
         "status", help="how many runs are done, running, failed",
         description="Count the runs of DIR by state: done (successes), "
@@ -191,6 +208,26 @@ def cmd_summary(a):
     return EXIT_FAILED_RUNS if failed else EXIT_OK
 
 
+def cmd_compare(a):
+    try:
+        rows, name_a, name_b = compare.compare(a.dir_a, a.dir_b,
+                                               a.variant_a, a.variant_b)
+    except (ValueError, OSError) as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    text = compare.markdown(rows, a.dir_a, name_a, a.dir_b, name_b)
+    sys.stdout.write(text)
+    if a.out:
+        try:
+            with open(a.out, "w") as f:
+                f.write(text)
+        except OSError as e:
+            sys.stderr.write("sil_campaign: %s: %s\n" % (a.out,
+                                                          e.strerror))
+            return EXIT_USAGE
+    return EXIT_OK
+
+
 def cmd_status(a):
     try:
         doc = runs_mod.load_folder(a.dir)
@@ -233,4 +270,6 @@ def main(argv=None):
         return cmd_summary(a)
     if a.verb == "status":
         return cmd_status(a)
+    if a.verb == "compare":
+        return cmd_compare(a)
     return EXIT_USAGE

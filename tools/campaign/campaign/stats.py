@@ -34,3 +34,16 @@ def quartiles(values):
 
 def median(values):
     return quartiles(values)[1]
+
+
+def sign_test_p(wins, losses):
+    """Two-sided exact p-value of `wins` against `losses` among the pairs
+    whose outcomes differ, if either side were as likely to win each
+    (McNemar's exact test, a binomial sign test with p = 1/2); 1.0 when
+    no pair differs."""
+    n = wins + losses
+    if n == 0:
+        return 1.0
+    k = min(wins, losses)
+    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2.0 ** n
+    return min(1.0, 2.0 * tail)

@@ -201,8 +201,69 @@ class CampaignTest(unittest.TestCase):
                          "parameter 'guide_spacin'" % camp)
         self.assertFalse(os.path.exists(os.path.join(self.d, "out")))
 
+    def test_compare_pairs_runs_by_seed(self):
+        # The fake brings odd seeds Home at 100 * seed s within `until`:
+        # until 250, seed 1 alone; until 600, seeds 1, 3 and 5.
+        short = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2]
+            seeds: 1-5
+            until: 250
+            """)
+        out_a = os.path.join(self.d, "a")
+        self.assertEqual(self.sil_campaign("run", short, "--out",
+                                           out_a).returncode, 0)
+        long = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2]
+            seeds: 1-6
+            until: 600
+            variants:
+              - {name: x}
+              - {name: y, firmware: {guide_spacing_m: 5}}
+            """)
+        out_b = os.path.join(self.d, "b")
+        self.assertEqual(self.sil_campaign("run", long, "--out",
+                                           out_b).returncode, 0)
+        table = os.path.join(self.d, "cmp.md")
+        p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "y",
+                              "--out", table)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # Seeds 1-5 pair (B's seed 6 has no partner): A 1, B 3, only B
+        # 2, only A 0, p = 2 / 4; medians 1:40 and 5:00; seed 1 alone
+        # both: 0:00.
+        self.assertIn("| exp | 2 | 5 | 1 | 3 | 2 | 0 | 0.5 | 1:40 | 5:00 | "
+                      "0:00 (1) |", p.stdout)
+        self.assertNotIn("**all**", p.stdout)  # one group only
+        with open(table) as f:
+            self.assertEqual(f.read(), p.stdout)
+        # Swapped, B's wins are A's.
+        p = self.sil_campaign("compare", out_b, out_a, "--variant-a", "x")
+        self.assertIn("| exp | 2 | 5 | 3 | 1 | 0 | 2 | 0.5 | 5:00 | 1:40 | "
+                      "0:00 (1) |", p.stdout)
+        # Two variants and none named; one that is not there; nothing
+        # in common.
+        p = self.sil_campaign("compare", out_a, out_b)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("holds the variants x, y: name one with --variant-b",
+                      p.stderr)
+        p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "z")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("has no variant 'z' (it holds x, y)", p.stderr)
+        other = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [4]
+            seeds: 1
+            until: 250
+            """)
+        out_c = os.path.join(self.d, "c")
+        self.sil_campaign("run", other, "--out", out_c)
+        p = self.sil_campaign("compare", out_a, out_c)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("no run of", p.stderr)
+
     def test_help_everywhere(self):
-        for verb in ([], ["run"], ["summary"], ["status"]):
+        for verb in ([], ["run"], ["summary"], ["compare"], ["status"]):
             p = subprocess.run([SIL_CAMPAIGN] + verb + ["--help"],
                                capture_output=True, text=True)
             self.assertEqual(p.returncode, 0)

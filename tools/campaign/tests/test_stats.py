@@ -22,6 +22,16 @@ class StatsTest(unittest.TestCase):
     def test_wilson_empty(self):
         self.assertTrue(all(math.isnan(v) for v in stats.wilson(0, 0)))
 
+    def test_sign_test_by_hand(self):
+        # 2 wins, 4 losses: P(X <= 2) for X ~ Bin(6, 1/2) is 22/64.
+        self.assertAlmostEqual(stats.sign_test_p(2, 4), 44 / 64)
+        self.assertAlmostEqual(stats.sign_test_p(4, 2), 44 / 64)
+        self.assertAlmostEqual(stats.sign_test_p(0, 5), 2 / 32)
+        self.assertAlmostEqual(stats.sign_test_p(10, 0), 2 / 1024)
+        # An even split is as likely as any: p is 1, never above.
+        self.assertEqual(stats.sign_test_p(3, 3), 1.0)
+        self.assertEqual(stats.sign_test_p(0, 0), 1.0)
+
     def test_quartiles(self):
         self.assertEqual(stats.quartiles([4, 1, 3, 2]), (1.75, 2.5, 3.25))
         self.assertEqual(stats.quartiles([7]), (7.0, 7.0, 7.0))

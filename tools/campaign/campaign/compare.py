@@ -1,0 +1,105 @@
+"""sil_campaign compare: two campaigns (or two variants of one), run by
+run on the same scenarios, robot counts and seeds."""
+
+from . import runs as runs_mod
+from . import stats
+
+
+class CompareError(ValueError):
+    pass
+
+
+def _variant(root, runs, wanted, side):
+    names = sorted({r["variant"] for r in runs})
+    if wanted is None:
+        if len(names) == 1:
+            return names[0]
+        raise CompareError("%s holds the variants %s: name one with "
+                           "--variant-%s" % (root, ", ".join(names), side))
+    if wanted not in names:
+        raise CompareError("%s has no variant '%s' (it holds %s)"
+                           % (root, wanted, ", ".join(names)))
+    return wanted
+
+
+def done_runs(root, variant, side):
+    """{(scenario, robots, seed): result} of the variant's finished runs,
+    and the variant's name."""
+    doc = runs_mod.load_folder(root)
+    variant = _variant(root, doc["runs"], variant, side)
+    out = {}
+    for run in doc["runs"]:
+        if run["variant"] != variant:
+            continue
+        state, result = runs_mod.state_of(root, run)
+        if state == "done":
+            out[(run["label"], run["robots"], run["seed"])] = result
+    return out, variant
+
+
+def _row(name, robots, pairs):
+    """The statistics of a list of (result_a, result_b) pairs."""
+    a_ok = [a for a, _ in pairs if a["success"]]
+    b_ok = [b for _, b in pairs if b["success"]]
+    wins = sum(1 for a, b in pairs if b["success"] and not a["success"])
+    losses = sum(1 for a, b in pairs if a["success"] and not b["success"])
+    both = [b["time_to_home_s"] - a["time_to_home_s"] for a, b in pairs
+            if a["success"] and b["success"]]
+    return {"scenario": name, "robots": robots, "pairs": len(pairs),
+            "a": len(a_ok), "b": len(b_ok), "b_only": wins,
+            "a_only": losses, "p": stats.sign_test_p(wins, losses),
+            "a_median_s": stats.median([a["time_to_home_s"] for a in a_ok]),
+            "b_median_s": stats.median([b["time_to_home_s"] for b in b_ok]),
+            "both": len(both), "diff_median_s": stats.median(both)}
+
+
+def compare(root_a, root_b, variant_a=None, variant_b=None):
+    """Rows per (scenario, robots) in A's order, then one of all pairs,
+    and the variants' names. Raises CompareError when nothing pairs."""
+    a, name_a = done_runs(root_a, variant_a, "a")
+    b, name_b = done_runs(root_b, variant_b, "b")
+    keys = [k for k in a if k in b]
+    if not keys:
+        raise CompareError("no run of %s (%s) has a finished run of the "
+                           "same scenario, robots and seed in %s (%s)"
+                           % (root_a, name_a, root_b, name_b))
+    groups = {}
+    for k in keys:
+        groups.setdefault(k[:2], []).append((a[k], b[k]))
+    rows = [_row(s, r, p) for (s, r), p in groups.items()]
+    if len(rows) > 1:
+        rows.append(_row("all", "", [(a[k], b[k]) for k in keys]))
+    return rows, name_a, name_b
+
+
+def _clock(seconds):
+    if seconds != seconds:  # nan
+        return "–"
+    sign = "−" if seconds < 0 else ""
+    s = int(round(abs(seconds)))
+    h, m = divmod(s, 3600)
+    m, s = divmod(m, 60)
+    return sign + ("%d:%02d:%02d" % (h, m, s) if h else "%d:%02d" % (m, s))
+
+
+def markdown(rows, root_a, name_a, root_b, name_b):
+    lines = [
+        "# %s (%s) against %s (%s)" % (root_b, name_b, root_a, name_a), "",
+        "Runs paired by scenario, robots and seed (finished in both). "
+        "Successes of A and of B; the pairs only B brought Home and only A "
+        "did; p: the two-sided exact sign test (McNemar) on those pairs, "
+        "the chance of a split at least this uneven if A and B were alike; "
+        "median times to Home (m:ss) over each side's successes, and the "
+        "median of B's time less A's over the pairs both brought Home.", "",
+        "| scenario | robots | pairs | A | B | only B | only A | p | "
+        "median A | median B | B − A (pairs) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(
+            "| %s | %s | %d | %d | %d | %d | %d | %.3g | %s | %s | %s (%d) |"
+            % ("**all**" if r["scenario"] == "all" else r["scenario"],
+               r["robots"], r["pairs"], r["a"], r["b"], r["b_only"],
+               r["a_only"], r["p"], _clock(r["a_median_s"]),
+               _clock(r["b_median_s"]), _clock(r["diff_median_s"]),
+               r["both"]))
+    return "\n".join(lines) + "\n"
