@@ -112,8 +112,10 @@ def parser():
         "on those, both sides' median times and the median of the paired "
         "time differences. DIR_A and DIR_B may be one folder with "
         "--variant-a and --variant-b naming two of its variants.")
-    c.add_argument("dir_a", metavar="DIR_A")
-    c.add_argument("dir_b", metavar="DIR_B")
+    c.add_argument("dir_a", metavar="DIR_A",
+                   help="the campaign folder of the baseline (A)")
+    c.add_argument("dir_b", metavar="DIR_B",
+                   help="the campaign folder of the change (B)")
     c.add_argument("--variant-a", metavar="NAME", help="DIR_A's variant "
                    "(needed when it holds more than one)")
     c.add_argument("--variant-b", metavar="NAME", help="DIR_B's variant "
