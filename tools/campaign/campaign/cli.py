@@ -120,6 +120,10 @@ def parser():
                    "(needed when it holds more than one)")
     c.add_argument("--variant-b", metavar="NAME", help="DIR_B's variant "
                    "(likewise)")
+    c.add_argument("--families", action="store_true",
+                   help="one row per map family and robot count: "
+                   "scenario names less a trailing -s<seed>, as "
+                   "sil_mapgen names its maps")
     c.add_argument("--out", metavar="FILE", help="also write the table "
                    "to FILE")
     st = sub.add_parser(
@@ -213,7 +217,8 @@ def cmd_summary(a):
 def cmd_compare(a):
     try:
         rows, name_a, name_b = compare.compare(a.dir_a, a.dir_b,
-                                               a.variant_a, a.variant_b)
+                                               a.variant_a, a.variant_b,
+                                               a.families)
     except (ValueError, OSError) as e:
         sys.stderr.write("sil_campaign: %s\n" % e)
         return EXIT_USAGE

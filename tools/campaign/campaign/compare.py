@@ -1,8 +1,13 @@
 """sil_campaign compare: two campaigns (or two variants of one), run by
 run on the same scenarios, robot counts and seeds."""
 
+import re
+
 from . import runs as runs_mod
 from . import stats
+
+# sil_mapgen names a map <family>-s<seed> (docs/mapgen.md).
+MAP_SEED_RE = re.compile(r"-s\d+$")
 
 
 class CompareError(ValueError):
@@ -53,9 +58,11 @@ def _row(name, robots, pairs):
             "both": len(both), "diff_median_s": stats.median(both)}
 
 
-def compare(root_a, root_b, variant_a=None, variant_b=None):
-    """Rows per (scenario, robots) in A's order, then one of all pairs,
-    and the variants' names. Raises CompareError when nothing pairs."""
+def compare(root_a, root_b, variant_a=None, variant_b=None, families=False):
+    """Rows per (scenario, robots) in A's order (with families, per map
+    family: scenario names less a trailing -s<seed>), then one of all
+    pairs when there is more than one row, and the variants' names.
+    Raises CompareError when nothing pairs."""
     a, name_a = done_runs(root_a, variant_a, "a")
     b, name_b = done_runs(root_b, variant_b, "b")
     keys = [k for k in a if k in b]
@@ -65,7 +72,8 @@ def compare(root_a, root_b, variant_a=None, variant_b=None):
                            % (root_a, name_a, root_b, name_b))
     groups = {}
     for k in keys:
-        groups.setdefault(k[:2], []).append((a[k], b[k]))
+        name = MAP_SEED_RE.sub("", k[0]) if families else k[0]
+        groups.setdefault((name, k[1]), []).append((a[k], b[k]))
     rows = [_row(s, r, p) for (s, r), p in groups.items()]
     if len(rows) > 1:
         rows.append(_row("all", "", [(a[k], b[k]) for k in keys]))

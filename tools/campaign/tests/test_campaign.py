@@ -262,6 +262,30 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("no run of", p.stderr)
 
+    def test_compare_by_map_family(self):
+        for name in ("maze-s301", "maze-s302"):
+            with open(os.path.join(self.d, name + ".yaml"), "w") as f:
+                f.write("arena: {width: 4, height: 3}\n")
+        camp = self.campaign("""\
+            scenarios: [maze-s301.yaml, maze-s302.yaml]
+            robots: [2]
+            seeds: 1-3
+            until: 600
+            """)
+        out = os.path.join(self.d, "maps")
+        self.assertEqual(self.sil_campaign("run", camp, "--out",
+                                           out).returncode, 0)
+        # By map: two rows and all; by family: one row of 6 pairs
+        # (seeds 1 and 3 of each map Home, at 1:40 and 5:00).
+        p = self.sil_campaign("compare", out, out)
+        self.assertIn("| maze-s301 | 2 | 3 |", p.stdout)
+        self.assertIn("| **all** |  | 6 |", p.stdout)
+        p = self.sil_campaign("compare", out, out, "--families")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("| maze | 2 | 6 | 4 | 4 | 0 | 0 | 1 | 3:20 | 3:20 | "
+                      "0:00 (4) |", p.stdout)
+        self.assertNotIn("maze-s301", p.stdout)
+
     def test_help_everywhere(self):
         for verb in ([], ["run"], ["summary"], ["compare"], ["status"]):
             p = subprocess.run([SIL_CAMPAIGN] + verb + ["--help"],
