@@ -5,3 +5,13 @@ foreach(part rng drive ir sonar object determinism scene sense faults)
                LIBS sil_world sil_scenario)
   khepera_c11(test_world_${part})
 endforeach()
+
+# The drive and pushing checks again at 25 ms, the physics step of the
+# 16-robot scenarios (exp3, exp4): the step must not change what a robot
+# or the pushed object does (docs/physics.md).
+foreach(part drive object)
+  khepera_test(test_world_${part}_25ms test_world_${part}.c world_test_scenario.c
+               LIBS sil_world sil_scenario)
+  khepera_c11(test_world_${part}_25ms)
+  target_compile_definitions(test_world_${part}_25ms PRIVATE WTS_DT=0.025)
+endforeach()

@@ -72,6 +72,7 @@ static void test_turn_in_place(void **state)
 	struct wts_fixture *f = *state;
 	/* wheels at +-0.15 m/s, 0.0889 m apart */
 	double expected = 2.0 * 0.15 / WORLD_KHEPERA_AXLE_M;
+	const int one_s = (int)lround(1.0 / WTS_DT);
 	struct world_pose start, p, last;
 	double turned = 0.0;
 	int i;
@@ -81,7 +82,7 @@ static void test_turn_in_place(void **state)
 	wts_run(f->w, 0.5);
 	start = world_robot_pose(f->w, 0);
 	last = start;
-	for (i = 0; i < 200; i++) {
+	for (i = 0; i < 2 * one_s; i++) {
 		world_step(f->w, WTS_DT);
 		p = world_robot_pose(f->w, 0);
 		turned += wrap(p.yaw - last.yaw);
@@ -96,7 +97,7 @@ static void test_turn_in_place(void **state)
 	wts_run(f->w, 0.5);
 	last = world_robot_pose(f->w, 0);
 	turned = 0.0;
-	for (i = 0; i < 100; i++) {
+	for (i = 0; i < one_s; i++) {
 		world_step(f->w, WTS_DT);
 		p = world_robot_pose(f->w, 0);
 		turned += wrap(p.yaw - last.yaw);

@@ -151,12 +151,13 @@ static void test_pushed_into_home(void **state)
 	w = wts_make_world(sc);
 	for (i = 0; i < 3; i++)
 		world_set_wheels(w, i, 440, 440);
-	while (!world_object_at_home(w) && steps < 1000) {
+	while (!world_object_at_home(w) && steps * WTS_DT < 10.0) {
 		world_step(w, WTS_DT);
 		steps++;
 	}
 	assert_true(world_object_at_home(w));
-	assert_true(steps > 100); /* 0.2 m at no more than 0.132 m/s */
+	/* 0.2 m at no more than 0.132 m/s */
+	assert_true(steps * WTS_DT > 1.0);
 	wts_run(w, 2.0);
 	x = world_object_pose(w).x;
 	assert_true(world_object_at_home(w));

@@ -32,8 +32,11 @@ void wts_free(struct scenario *sc);
  */
 struct world *wts_make_world(const struct scenario *sc);
 
-/* The tests' physics step: the simulator's default, 10 ms. */
+/* The tests' physics step: the simulator's default, 10 ms; the _25ms
+ * builds of the drive and object tests use exp3's and exp4's 25 ms. */
+#ifndef WTS_DT
 #define WTS_DT 0.01
+#endif
 
 /* Advance w by seconds of simulated time, rounded to whole WTS_DT steps. */
 void wts_run(struct world *w, double seconds);
