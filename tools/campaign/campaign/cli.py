@@ -5,7 +5,7 @@ import os
 import shutil
 import sys
 
-from . import compare, local, runs as runs_mod, slurm, spec, summary
+from . import compare, figures, local, runs as runs_mod, slurm, spec, summary
 
 EXIT_OK, EXIT_FAILED_RUNS, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -126,6 +126,9 @@ def parser():
                    "sil_mapgen names its maps")
     c.add_argument("--out", metavar="FILE", help="also write the table "
                    "to FILE")
+    c.add_argument("--figure", metavar="FILE.png", help="also draw each "
+                   "pair of runs as a point, A's time to Home against "
+                   "B's, one panel per scenario x robots (docs/campaigns.md)")
     st = sub.add_parser(
         "status", help="how many runs are done, running, failed",
         description="Count the runs of DIR by state: done (successes), "
@@ -224,6 +227,13 @@ def cmd_compare(a):
         return EXIT_USAGE
     text = compare.markdown(rows, a.dir_a, name_a, a.dir_b, name_b)
     sys.stdout.write(text)
+    if a.figure:
+        try:
+            figures.compare_figure(rows, name_a, name_b, a.figure)
+        except OSError as e:
+            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
+                                                          e.strerror))
+            return EXIT_USAGE
     if a.out:
         try:
             with open(a.out, "w") as f:

@@ -55,7 +55,8 @@ def _row(name, robots, pairs):
             "a_only": losses, "p": stats.sign_test_p(wins, losses),
             "a_median_s": stats.median([a["time_to_home_s"] for a in a_ok]),
             "b_median_s": stats.median([b["time_to_home_s"] for b in b_ok]),
-            "both": len(both), "diff_median_s": stats.median(both)}
+            "both": len(both), "diff_median_s": stats.median(both),
+            "pairs_list": pairs}
 
 
 def compare(root_a, root_b, variant_a=None, variant_b=None, families=False):

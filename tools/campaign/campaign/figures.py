@@ -1,7 +1,9 @@
 """The figures of sil_campaign summary, drawn with matplotlib (Agg):
 time to Home and guide-phase time as box plots per robot count (one panel
 per scenario, one colour per variant), success rate with its Wilson 95 %
-interval, and how each run ended (Home, or where the object was left)."""
+interval, and how each run ended (Home, or where the object was left);
+and compare's figure: each pair of runs as one point, A's time against
+B's."""
 
 import math
 import os
@@ -215,3 +217,74 @@ def draw_all(root, table):
     _endings(table, p)
     out.append(("How the runs ended", os.path.relpath(p, root)))
     return out
+
+
+# compare's figure: at most this many panels, else one of all pairs.
+COMPARE_PANELS = 9
+
+
+def _time_min(result):
+    return result["time_to_home_s"] / 60.0
+
+
+def _pair_panel(ax, row, name_a, name_b):
+    pairs = row["pairs_list"]
+    both = [(_time_min(a), _time_min(b)) for a, b in pairs
+            if a["success"] and b["success"]]
+    only_b = [_time_min(b) for a, b in pairs
+              if b["success"] and not a["success"]]
+    only_a = [_time_min(a) for a, b in pairs
+              if a["success"] and not b["success"]]
+    neither = sum(1 for a, b in pairs
+                  if not a["success"] and not b["success"])
+    times = [t for xy in both for t in xy] + only_a + only_b
+    top = max(times) * 1.05 if times else 1.0
+    strip = top * 1.08  # where "not Home" is drawn
+    ax.plot([0, top], [0, top], color="grey", linewidth=0.8,
+            label="same time")
+    if both:
+        ax.plot([x for x, _ in both], [y for _, y in both], "o",
+                color=COLOURS[0], markersize=4, alpha=0.8,
+                label="both Home (%d)" % len(both))
+    if only_b:
+        ax.plot([strip] * len(only_b), only_b, ">", color="#2ca02c",
+                markersize=6, label="only %s Home (%d)" % (name_b,
+                                                           len(only_b)))
+    if only_a:
+        ax.plot(only_a, [strip] * len(only_a), "^", color="#d62728",
+                markersize=6, label="only %s Home (%d)" % (name_a,
+                                                           len(only_a)))
+    ax.axvline(top, color="grey", linewidth=0.5, linestyle=":")
+    ax.axhline(top, color="grey", linewidth=0.5, linestyle=":")
+    ax.set_xlim(0, strip * 1.04)
+    ax.set_ylim(0, strip * 1.04)
+    ax.set_aspect("equal")
+    ax.set_xlabel("%s: time to Home (min); right: not Home" % name_a,
+                  fontsize=8)
+    ax.set_ylabel("%s: time to Home (min); top: not Home" % name_b,
+                  fontsize=8)
+    title = "all pairs" if row["scenario"] == "all" else \
+        "%s, %s robots" % (row["scenario"], row["robots"])
+    ax.set_title("%s: %d pairs, A %d, B %d, p %.3g; neither %d"
+                 % (title, row["pairs"], row["a"], row["b"], row["p"],
+                    neither), fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")
+    ax.grid(alpha=0.3)
+
+
+def compare_figure(rows, name_a, name_b, path):
+    """Write compare's figure to path (PNG): one panel per scenario x
+    robots (at most COMPARE_PANELS, else one of all pairs), each pair of
+    runs a point, A's time to Home across, B's up; below the diagonal B
+    was faster. A pair only one side brought Home sits on the far edge of
+    the other side's axis."""
+    panels = [r for r in rows if r["scenario"] != "all"]
+    if len(panels) > COMPARE_PANELS:
+        panels = [r for r in rows if r["scenario"] == "all"]
+    fig, axes = _panels(len(panels), "%s (B) against %s (A), run by run"
+                        % (name_b, name_a))
+    for ax, row in zip(axes, panels):
+        _pair_panel(ax, row, "A", "B")
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

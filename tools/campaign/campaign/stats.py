@@ -1,4 +1,5 @@
-"""The statistics of summary: Wilson score interval, quartiles."""
+"""The statistics of summary: Wilson score interval, quartiles, the
+median's interval, the sign test."""
 
 import math
 
@@ -34,6 +35,28 @@ def quartiles(values):
 
 def median(values):
     return quartiles(values)[1]
+
+
+def median_ci(values, level=0.95):
+    """A distribution-free interval (lo, hi) of the median of what values
+    are a sample of: the order statistics x(l) and x(n + 1 - l), l the
+    largest rank with P(B <= l - 1) <= (1 - level) / 2 for B binomial
+    (n, 1/2), so that it covers the median with at least that chance.
+    (nan, nan) for fewer than 6 values, where even the smallest and the
+    largest cover the median less often than 95 %."""
+    xs = sorted(float(v) for v in values)
+    n = len(xs)
+    tail = (1.0 - level) / 2.0
+    cdf, rank = 0.0, 0
+    for k in range(n):
+        cdf += math.comb(n, k) / 2.0 ** n  # P(B <= k)
+        if cdf > tail:
+            break
+        rank = k + 1
+    if rank == 0:
+        nan = float("nan")
+        return nan, nan
+    return xs[rank - 1], xs[n - rank]
 
 
 def sign_test_p(wins, losses):

@@ -20,7 +20,8 @@ RUN_COLUMNS = ["run", "scenario", "scenario_path", "robots", "variant",
                "object_end"]
 GROUP_COLUMNS = ["scenario", "robots", "variant", "runs", "done", "failed",
                  "missing", "successes", "success_rate", "success_ci_lo",
-                 "success_ci_hi", "time_median_s", "time_q1_s",
+                 "success_ci_hi", "time_median_s", "time_median_ci_lo_s",
+                 "time_median_ci_hi_s", "time_q1_s",
                  "time_q3_s", "time_best_s", "guide_phase_median_s",
                  "guides_median", "left_never_moved", "left_in_the_open",
                  "left_against_a_wall", "left_in_a_corner"]
@@ -100,6 +101,7 @@ def group_stats(key, members):
     phases = [r["guide_phase_s"] for r in done
               if r["guide_phase_s"] is not None]
     q1, med, q3 = stats.quartiles(times)
+    med_lo, med_hi = stats.median_ci(times)
     lo, hi = stats.wilson(len(ok), len(done))
     left = [r.get("object_end") for r in done if not r["success"]]
     return {
@@ -111,7 +113,8 @@ def group_stats(key, members):
         "successes": len(ok),
         "success_rate": len(ok) / len(done) if done else float("nan"),
         "success_ci_lo": lo, "success_ci_hi": hi,
-        "time_median_s": med, "time_q1_s": q1, "time_q3_s": q3,
+        "time_median_s": med, "time_median_ci_lo_s": med_lo,
+        "time_median_ci_hi_s": med_hi, "time_q1_s": q1, "time_q3_s": q3,
         "time_best_s": min(times) if times else float("nan"),
         "guide_phase_median_s": stats.median(phases),
         "guides_median": stats.median([r["guides"] for r in done]),
@@ -143,13 +146,16 @@ def markdown(doc, table, rows, figures):
                doc.get("campaign_file", "?"), len(rows)), "",
            "Success rate over the runs that finished (time limit or Home), "
            "with its Wilson 95 % interval; times to Home over the "
-           "successful runs (median, quartiles Q1–Q3, best); guide phase "
+           "successful runs (median with its distribution-free 95 % "
+           "interval, none below 6 runs; quartiles Q1–Q3; best); guide "
+           "phase "
            "(simulated time the last guide took its place) over the runs "
            "with guides.", "",
            "| scenario | robots | variant | runs | successes | success "
-           "rate (95 % CI) | median time to Home (s) | Q1–Q3 (s) | best "
-           "(s) | median guide phase (s) | median guides |",
-           "|---|---:|---|---:|---:|---|---:|---|---:|---:|---:|"]
+           "rate (95 % CI) | median time to Home (s) | median's 95 % CI "
+           "(s) | Q1–Q3 (s) | best (s) | median guide phase (s) | median "
+           "guides |",
+           "|---|---:|---|---:|---:|---|---:|---|---|---:|---:|---:|"]
     for g in table:
         rate = "–" if not g["done"] else "%.0f %% (%.0f–%.0f %%)" % (
             100 * g["success_rate"], 100 * g["success_ci_lo"],
@@ -157,10 +163,14 @@ def markdown(doc, table, rows, figures):
         runs_cell = "%d" % g["done"]
         if g["done"] != g["runs"]:
             runs_cell = "%d of %d" % (g["done"], g["runs"])
-        out.append("| %s | %s | %s | %s | %d | %s | %s | %s | %s | %s | %s |"
+        out.append("| %s | %s | %s | %s | %d | %s | %s | %s | %s | %s | %s "
+                   "| %s |"
                    % (g["scenario"], "default" if g["robots"] is None
                       else g["robots"], g["variant"], runs_cell,
                       g["successes"], rate, _num(g["time_median_s"]),
+                      "–" if math.isnan(g["time_median_ci_lo_s"]) else
+                      "%.1f–%.1f" % (g["time_median_ci_lo_s"],
+                                     g["time_median_ci_hi_s"]),
                       "–" if math.isnan(g["time_q1_s"]) else
                       "%.1f–%.1f" % (g["time_q1_s"], g["time_q3_s"]),
                       _num(g["time_best_s"]),

@@ -226,9 +226,12 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(self.sil_campaign("run", long, "--out",
                                            out_b).returncode, 0)
         table = os.path.join(self.d, "cmp.md")
+        figure = os.path.join(self.d, "cmp.png")
         p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "y",
-                              "--out", table)
+                              "--out", table, "--figure", figure)
         self.assertEqual(p.returncode, 0, p.stderr)
+        with open(figure, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
         # Seeds 1-5 pair (B's seed 6 has no partner): A 1, B 3, only B
         # 2, only A 0, p = 2 / 4; medians 1:40 and 5:00; seed 1 alone
         # both: 0:00.
@@ -250,6 +253,12 @@ class CampaignTest(unittest.TestCase):
         p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "z")
         self.assertEqual(p.returncode, 2)
         self.assertIn("has no variant 'z' (it holds x, y)", p.stderr)
+        # A figure that cannot be written: an error, not a traceback.
+        p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "y",
+                              "--figure", os.path.join(self.d, "no", "x.png"))
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("x.png", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
         other = self.campaign("""\
             scenarios: [exp.yaml]
             robots: [4]

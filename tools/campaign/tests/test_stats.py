@@ -1,4 +1,5 @@
-"""Wilson intervals and quartiles against values worked out by hand."""
+"""Wilson intervals, quartiles, the median's interval and the sign test
+against values worked out by hand."""
 import math
 import unittest
 
@@ -31,6 +32,20 @@ class StatsTest(unittest.TestCase):
         # An even split is as likely as any: p is 1, never above.
         self.assertEqual(stats.sign_test_p(3, 3), 1.0)
         self.assertEqual(stats.sign_test_p(0, 0), 1.0)
+
+    def test_median_ci_by_hand(self):
+        # n = 10: P(B <= 1) = 11/1024 <= 0.025 < P(B <= 2) = 56/1024, so
+        # ranks 2 and 9 (of 1..10), in whatever order the values come.
+        self.assertEqual(stats.median_ci([10, 1, 9, 2, 8, 3, 7, 4, 6, 5]),
+                         (2.0, 9.0))
+        # n = 6: only the ends, P(B <= 0) = 1/64 <= 0.025.
+        self.assertEqual(stats.median_ci([6, 5, 4, 3, 2, 1]), (1.0, 6.0))
+        # n = 5: 1/32 > 0.025, no interval of 95 %.
+        self.assertTrue(all(math.isnan(v)
+                            for v in stats.median_ci([1, 2, 3, 4, 5])))
+        self.assertTrue(all(math.isnan(v) for v in stats.median_ci([])))
+        # n = 44 (experiment 3's successes): ranks 16 and 29.
+        self.assertEqual(stats.median_ci(range(1, 45)), (16.0, 29.0))
 
     def test_quartiles(self):
         self.assertEqual(stats.quartiles([4, 1, 3, 2]), (1.75, 2.5, 3.25))
