@@ -98,7 +98,8 @@ def parser():
         "summary", help="write runs.csv, summary.csv, summary.md, figures",
         description="Write DIR/runs.csv (one row per run), DIR/summary.csv "
         "and DIR/summary.md (per scenario x robots x variant: success rate "
-        "with its Wilson 95 %% interval, median, quartiles and best time "
+        "with its Wilson 95 % interval, median time to Home with its 95 % "
+        "interval, quartiles and best time "
         "to Home, median guide phase and guides) and DIR/figures/*.png.")
     s.add_argument("dir", metavar="DIR")
     s.add_argument("--no-figures", action="store_true",
@@ -110,7 +111,8 @@ def parser():
         "scenario x robots and for all pairs: both sides' successes, the "
         "pairs only one side brought Home, the exact sign test's p-value "
         "on those, both sides' median times and the median of the paired "
-        "time differences. DIR_A and DIR_B may be one folder with "
+        "time differences (with its 95 % interval). DIR_A and DIR_B may "
+        "be one folder with "
         "--variant-a and --variant-b naming two of its variants.")
     c.add_argument("dir_a", metavar="DIR_A",
                    help="the campaign folder of the baseline (A)")

@@ -56,6 +56,7 @@ def _row(name, robots, pairs):
             "a_median_s": stats.median([a["time_to_home_s"] for a in a_ok]),
             "b_median_s": stats.median([b["time_to_home_s"] for b in b_ok]),
             "both": len(both), "diff_median_s": stats.median(both),
+            "diff_ci_s": stats.median_ci(both),
             "pairs_list": pairs}
 
 
@@ -99,16 +100,20 @@ def markdown(rows, root_a, name_a, root_b, name_b):
         "did; p: the two-sided exact sign test (McNemar) on those pairs, "
         "the chance of a split at least this uneven if A and B were alike; "
         "median times to Home (m:ss) over each side's successes, and the "
-        "median of B's time less A's over the pairs both brought Home.", "",
+        "median of B's time less A's over the pairs both brought Home, "
+        "with how many there were and, from 6 pairs, that median's "
+        "distribution-free 95 % interval.", "",
         "| scenario | robots | pairs | A | B | only B | only A | p | "
         "median A | median B | B − A (pairs) |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
+        lo, hi = r["diff_ci_s"]
+        ci = "" if lo != lo else "; %s to %s" % (_clock(lo), _clock(hi))
         lines.append(
-            "| %s | %s | %d | %d | %d | %d | %d | %.3g | %s | %s | %s (%d) |"
+            "| %s | %s | %d | %d | %d | %d | %d | %.3g | %s | %s | %s (%d%s) |"
             % ("**all**" if r["scenario"] == "all" else r["scenario"],
                r["robots"], r["pairs"], r["a"], r["b"], r["b_only"],
                r["a_only"], r["p"], _clock(r["a_median_s"]),
                _clock(r["b_median_s"]), _clock(r["diff_median_s"]),
-               r["both"]))
+               r["both"], ci))
     return "\n".join(lines) + "\n"

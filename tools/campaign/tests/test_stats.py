@@ -3,7 +3,7 @@ against values worked out by hand."""
 import math
 import unittest
 
-from campaign import stats
+from campaign import compare, stats
 
 
 class StatsTest(unittest.TestCase):
@@ -46,6 +46,22 @@ class StatsTest(unittest.TestCase):
         self.assertTrue(all(math.isnan(v) for v in stats.median_ci([])))
         # n = 44 (experiment 3's successes): ranks 16 and 29.
         self.assertEqual(stats.median_ci(range(1, 45)), (16.0, 29.0))
+
+    def test_compare_row_gives_the_paired_difference_interval(self):
+        # Seven pairs both Home, B 10, 20, ..., 70 s slower: median 40 s;
+        # n = 7, P(B <= 0) = 1/128 <= 0.025 < P(B <= 1) = 8/128, so the
+        # smallest and the largest difference bound it.
+        pairs = [({"success": True, "time_to_home_s": 100.0 * i},
+                  {"success": True, "time_to_home_s": 100.0 * i + 10 * i})
+                 for i in range(1, 8)]
+        row = compare._row("exp", 8, pairs)
+        self.assertEqual(row["diff_ci_s"], (10.0, 70.0))
+        text = compare.markdown([row], "a", "x", "b", "y")
+        self.assertIn("| 0:40 (7; 0:10 to 1:10) |", text)
+        # Five pairs: no interval, only the count.
+        row = compare._row("exp", 8, pairs[:5])
+        self.assertIn("| 0:30 (5) |",
+                      compare.markdown([row], "a", "x", "b", "y"))
 
     def test_quartiles(self):
         self.assertEqual(stats.quartiles([4, 1, 3, 2]), (1.75, 2.5, 3.25))
