@@ -122,6 +122,11 @@ def parser():
                    "(needed when it holds more than one)")
     c.add_argument("--variant-b", metavar="NAME", help="DIR_B's variant "
                    "(likewise)")
+    c.add_argument("--with-a", metavar="DIR", action="append", default=[],
+                   help="more finished runs of A in another folder (its "
+                   "seeds run apart); repeatable")
+    c.add_argument("--with-b", metavar="DIR", action="append", default=[],
+                   help="likewise for B")
     c.add_argument("--families", action="store_true",
                    help="one row per map family and robot count: "
                    "scenario names less a trailing -s<seed>, as "
@@ -223,15 +228,20 @@ def cmd_compare(a):
     try:
         rows, name_a, name_b = compare.compare(a.dir_a, a.dir_b,
                                                a.variant_a, a.variant_b,
-                                               a.families)
+                                               a.families, a.with_a,
+                                               a.with_b)
     except (ValueError, OSError) as e:
         sys.stderr.write("sil_campaign: %s\n" % e)
         return EXIT_USAGE
-    text = compare.markdown(rows, a.dir_a, name_a, a.dir_b, name_b)
+    text = compare.markdown(rows, " + ".join([a.dir_a] + a.with_a), name_a,
+                            " + ".join([a.dir_b] + a.with_b), name_b)
     sys.stdout.write(text)
     if a.figure:
         try:
-            figures.compare_figure(rows, name_a, name_b, a.figure)
+            figures.compare_figure(
+                rows, "%s (%s)" % (os.path.basename(os.path.normpath(
+                    a.dir_a)), name_a), "%s (%s)" % (os.path.basename(
+                        os.path.normpath(a.dir_b)), name_b), a.figure)
         except OSError as e:
             sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
                                                           e.strerror))

@@ -60,13 +60,34 @@ def _row(name, robots, pairs):
             "pairs_list": pairs}
 
 
-def compare(root_a, root_b, variant_a=None, variant_b=None, families=False):
+def side_runs(roots, variant, side):
+    """done_runs() of several folders of one side (seeds run in batches),
+    joined; the variant is named in the first folder's terms, and a run
+    (scenario, robots, seed) finished in two folders is an error."""
+    out, name = done_runs(roots[0], variant, side)
+    where = dict.fromkeys(out, roots[0])
+    for root in roots[1:]:
+        more, _ = done_runs(root, name, side)
+        for k, result in more.items():
+            if k in out:
+                raise CompareError(
+                    "%s with %s robots, seed %s, is in both %s and %s: "
+                    "a side's folders must hold different runs"
+                    % (k[0], k[1], k[2], where[k], root))
+            out[k] = result
+            where[k] = root
+    return out, name
+
+
+def compare(root_a, root_b, variant_a=None, variant_b=None, families=False,
+            more_a=(), more_b=()):
     """Rows per (scenario, robots) in A's order (with families, per map
     family: scenario names less a trailing -s<seed>), then one of all
     pairs when there is more than one row, and the variants' names.
-    Raises CompareError when nothing pairs."""
-    a, name_a = done_runs(root_a, variant_a, "a")
-    b, name_b = done_runs(root_b, variant_b, "b")
+    more_a and more_b are further folders of each side (the same
+    variant). Raises CompareError when nothing pairs."""
+    a, name_a = side_runs([root_a] + list(more_a), variant_a, "a")
+    b, name_b = side_runs([root_b] + list(more_b), variant_b, "b")
     keys = [k for k in a if k in b]
     if not keys:
         raise CompareError("no run of %s (%s) has a finished run of the "

@@ -272,7 +272,7 @@ def _pair_panel(ax, row, name_a, name_b):
     ax.grid(alpha=0.3)
 
 
-def compare_figure(rows, name_a, name_b, path):
+def compare_figure(rows, label_a, label_b, path):
     """Write compare's figure to path (PNG): one panel per scenario x
     robots (at most COMPARE_PANELS, else one of all pairs), each pair of
     runs a point, A's time to Home across, B's up; below the diagonal B
@@ -281,8 +281,8 @@ def compare_figure(rows, name_a, name_b, path):
     panels = [r for r in rows if r["scenario"] != "all"]
     if len(panels) > COMPARE_PANELS:
         panels = [r for r in rows if r["scenario"] == "all"]
-    fig, axes = _panels(len(panels), "%s (B) against %s (A), run by run"
-                        % (name_b, name_a))
+    fig, axes = _panels(len(panels), "B: %s against A: %s, run by run"
+                        % (label_b, label_a))
     for ax, row in zip(axes, panels):
         _pair_panel(ax, row, "A", "B")
     fig.tight_layout(rect=(0, 0, 1, 0.95))

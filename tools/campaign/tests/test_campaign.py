@@ -270,6 +270,44 @@ class CampaignTest(unittest.TestCase):
         p = self.sil_campaign("compare", out_a, out_c)
         self.assertEqual(p.returncode, 2)
         self.assertIn("no run of", p.stderr)
+        # A's seeds in two folders: c's 4-robot seed 1 joins a's 2-robot
+        # seeds, and pairs with nothing of b's (which ran 2 robots only).
+        p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "y",
+                              "--with-a", out_c)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("# %s (y) against %s + %s (default)"
+                      % (out_b, out_a, out_c), p.stdout)
+        self.assertIn("| exp | 2 | 5 | 1 | 3 | 2 | 0 | 0.5 |", p.stdout)
+        # The same run in both of a side's folders is an error.
+        p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "y",
+                              "--with-a", out_a)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("exp with 2 robots, seed 1, is in both", p.stderr)
+        # B's seed 6 of variant y in a second folder (b itself, variant
+        # y again, would repeat seeds): use another campaign of y's.
+        more_b = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2]
+            seeds: 7
+            until: 800
+            variants:
+              - {name: y, firmware: {guide_spacing_m: 5}}
+            """)
+        out_d = os.path.join(self.d, "d")
+        self.sil_campaign("run", more_b, "--out", out_d)
+        long_a = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2]
+            seeds: 7
+            until: 250
+            """)
+        out_e = os.path.join(self.d, "e")
+        self.sil_campaign("run", long_a, "--out", out_e)
+        # Seed 7 now pairs too: B brings it Home at 700 s, A not.
+        p = self.sil_campaign("compare", out_a, out_b, "--variant-b", "y",
+                              "--with-a", out_e, "--with-b", out_d)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("| exp | 2 | 6 | 1 | 4 | 3 | 0 | 0.25 |", p.stdout)
 
     def test_compare_by_map_family(self):
         for name in ("maze-s301", "maze-s302"):
