@@ -6,9 +6,10 @@ foreach(part rng drive ir sonar object determinism scene sense faults)
   khepera_c11(test_world_${part})
 endforeach()
 
-# The drive and pushing checks again at 25 ms, the physics step of the
-# 16-robot scenarios (exp3, exp4): the step must not change what a robot
-# or the pushed object does (docs/physics.md).
+# The drive and pushing checks again at 25 ms, a coarser step a scenario
+# may choose (sim.physics_step_s; docs/performance.md measured it on exp3
+# and exp4): the step must not change what a robot or the pushed object
+# does (docs/physics.md).
 foreach(part drive object)
   khepera_test(test_world_${part}_25ms test_world_${part}.c world_test_scenario.c
                LIBS sil_world sil_scenario)

@@ -33,7 +33,8 @@ void wts_free(struct scenario *sc);
 struct world *wts_make_world(const struct scenario *sc);
 
 /* The tests' physics step: the simulator's default, 10 ms; the _25ms
- * builds of the drive and object tests use exp3's and exp4's 25 ms. */
+ * builds of the drive and object tests use 25 ms, a coarser step a
+ * scenario may choose. */
 #ifndef WTS_DT
 #define WTS_DT 0.01
 #endif

@@ -224,6 +224,12 @@ def cmd_summary(a):
     return EXIT_FAILED_RUNS if failed else EXIT_OK
 
 
+def _side_label(dirs, variant):
+    """'a + b (variant)': the folders' last names, for a figure's title."""
+    return "%s (%s)" % (" + ".join(os.path.basename(os.path.normpath(d))
+                                   for d in dirs), variant)
+
+
 def cmd_compare(a):
     try:
         rows, name_a, name_b = compare.compare(a.dir_a, a.dir_b,
@@ -236,22 +242,21 @@ def cmd_compare(a):
     text = compare.markdown(rows, " + ".join([a.dir_a] + a.with_a), name_a,
                             " + ".join([a.dir_b] + a.with_b), name_b)
     sys.stdout.write(text)
-    if a.figure:
-        try:
-            figures.compare_figure(
-                rows, "%s (%s)" % (os.path.basename(os.path.normpath(
-                    a.dir_a)), name_a), "%s (%s)" % (os.path.basename(
-                        os.path.normpath(a.dir_b)), name_b), a.figure)
-        except OSError as e:
-            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
-                                                          e.strerror))
-            return EXIT_USAGE
     if a.out:
         try:
             with open(a.out, "w") as f:
                 f.write(text)
         except OSError as e:
             sys.stderr.write("sil_campaign: %s: %s\n" % (a.out,
+                                                          e.strerror))
+            return EXIT_USAGE
+    if a.figure:
+        try:
+            figures.compare_figure(
+                rows, _side_label([a.dir_a] + a.with_a, name_a),
+                _side_label([a.dir_b] + a.with_b, name_b), a.figure)
+        except OSError as e:
+            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
                                                           e.strerror))
             return EXIT_USAGE
     return EXIT_OK
