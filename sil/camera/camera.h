@@ -33,15 +33,6 @@ struct camera_params camera_params_default(uint16_t width_px, double fov_rad,
 
 struct camera_rig;
 
-/*
- * Rasterize on n threads (llvmpipe's LP_NUM_THREADS; 0 or 1: on the
- * caller's only, the default). Takes effect for the rigs created after the
- * first call of the process; an LP_NUM_THREADS already in the environment
- * wins. The pixels are the same for every n: llvmpipe fills each tile on
- * one thread, in draw order.
- */
-void camera_set_raster_threads(unsigned n);
-
 /* Make a rig for robot_count cameras. NULL with a message in err (len bytes)
  * when OSMesa cannot make a context or the sizes are impossible. */
 struct camera_rig *camera_rig_create(const struct camera_params *p,

@@ -53,14 +53,6 @@ static void set_state(const struct camera_gl *gl, const uint8_t background[3])
 	glEnableClientState(GL_COLOR_ARRAY);
 }
 
-void camera_set_raster_threads(unsigned n)
-{
-	char count[16];
-
-	snprintf(count, sizeof(count), "%u", n > 1 ? n : 0);
-	setenv("LP_NUM_THREADS", count, 0);
-}
-
 static int check_size(uint32_t width, uint32_t height, char *err, size_t len)
 {
 	if (width == 0 || height == 0 || width > INT_MAX / 4 / height) {
@@ -116,9 +108,10 @@ struct camera_gl *camera_gl_create(uint32_t width, uint32_t height,
 
 	if (check_size(width, height, err, len) != 0)
 		return NULL;
-	/* One thread unless camera_set_raster_threads() said otherwise:
-	 * llvmpipe's workers cost more than these tiny frames take when the
-	 * simulator runs on one core. */
+	/* llvmpipe rasterizes on the caller's thread (an LP_NUM_THREADS
+	 * already set wins): its workers cost more than these tiny frames
+	 * take, on one core and beside sil_run's own threads alike
+	 * (docs/performance.md, change 7). */
 	setenv("LP_NUM_THREADS", "0", 0);
 	/*
 	 * llvmpipe mallocs and frees its binning memory every frame (about

@@ -381,8 +381,6 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	s->world = world_create(sc, err, len);
 	if (s->world == NULL)
 		goto fail;
-	if (s->threads > 1)
-		camera_set_raster_threads(s->threads);
 	cp = camera_params_default(cam->width_px, cam->fov_rad, cam->range_m);
 	s->rig = camera_rig_create_warm(&cp, s->robots, s->opt.warm_camera, err,
 					len);
