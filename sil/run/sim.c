@@ -6,6 +6,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <sched.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -76,6 +77,11 @@ struct sim {
 	struct report_animation *gif; /* run.gif, with snapshots */
 	uint32_t image_sequence;
 	double phase_wall_s[SIM_PHASE_COUNT];
+	/* Sensing is handed out in chunks of robots to whichever thread is
+	 * free, so that it can fill the workers while the main thread
+	 * rasterizes the cameras; sense_next is the next chunk. */
+	atomic_size_t sense_next;
+	enum { SENSE_IDLE, SENSE_WAITING, SENSE_ON_WORKERS } sense_state;
 };
 
 const char *const sim_phase_names[SIM_PHASE_COUNT] = {
@@ -167,37 +173,65 @@ static void *pool_worker(void *arg)
 	return NULL;
 }
 
-/* Run every part of job: part 0 here, the others on the workers. */
-static void run_job(struct sim *s, sim_job *job, void *arg)
+/* Start parts 1.. of job on the workers and return at once. */
+static void start_job(struct sim *s, sim_job *job, void *arg)
 {
 	struct sim_pool *p = &s->pool;
 
-	if (s->threads > 1) {
-		pthread_mutex_lock(&p->lock);
-		p->job = job;
-		p->arg = arg;
-		p->busy = s->threads - 1;
-		p->generation++;
-		pthread_cond_broadcast(&p->go);
-		pthread_mutex_unlock(&p->lock);
-	}
-	job(arg, 0);
-	if (s->threads > 1) {
-		pthread_mutex_lock(&p->lock);
-		while (p->busy > 0)
-			pthread_cond_wait(&p->done, &p->lock);
-		pthread_mutex_unlock(&p->lock);
-	}
+	if (s->threads <= 1)
+		return;
+	pthread_mutex_lock(&p->lock);
+	p->job = job;
+	p->arg = arg;
+	p->busy = s->threads - 1;
+	p->generation++;
+	pthread_cond_broadcast(&p->go);
+	pthread_mutex_unlock(&p->lock);
 }
 
-/* The camera's parts on the workers (parts is always s->threads). */
+/* Run part 0 of the job start_job() started, here, and wait for the
+ * workers' parts. */
+static void finish_job(struct sim *s, sim_job *job, void *arg)
+{
+	struct sim_pool *p = &s->pool;
+
+	job(arg, 0);
+	if (s->threads <= 1)
+		return;
+	pthread_mutex_lock(&p->lock);
+	while (p->busy > 0)
+		pthread_cond_wait(&p->done, &p->lock);
+	pthread_mutex_unlock(&p->lock);
+}
+
+/* Run every part of job: part 0 here, the others on the workers. */
+static void run_job(struct sim *s, sim_job *job, void *arg)
+{
+	start_job(s, job, arg);
+	finish_job(s, job, arg);
+}
+
+static void sense_part(void *arg, unsigned part);
+
+/* The camera's parts on the workers (parts is always s->threads). The
+ * camera runs its geometry, draws on this thread, then runs its band
+ * reduction: sensing waiting for its turn starts on the workers after
+ * the first, and this thread joins it before the second. */
 static void run_camera_parts(void *ctx, unsigned parts, camera_part_fn *fn,
 			     void *arg)
 {
 	struct sim *s = ctx;
 
 	(void)parts;
+	if (s->sense_state == SENSE_ON_WORKERS) {
+		finish_job(s, sense_part, s);
+		s->sense_state = SENSE_IDLE;
+	}
 	run_job(s, fn, arg);
+	if (s->sense_state == SENSE_WAITING) {
+		start_job(s, sense_part, s);
+		s->sense_state = SENSE_ON_WORKERS;
+	}
 }
 
 static void pool_stop(struct sim *s)
@@ -443,15 +477,27 @@ static void charge(struct sim *s, enum sim_phase phase, double *mark)
 	*mark = now;
 }
 
+/* Robots a thread senses at a time: few enough to share out evenly,
+ * enough that taking them is cheap beside reading them. */
+#define SENSE_CHUNK 8
+
+/* Read chunks of robots until none is left. Which thread reads a robot
+ * does not matter: each reads with its own noise generator, and part
+ * only picks the thread's scratch. */
 static void sense_part(void *arg, unsigned part)
 {
 	struct sim *s = arg;
-	size_t i, from, to;
+	size_t chunks = (s->robots + SENSE_CHUNK - 1) / SENSE_CHUNK, c, i;
 
-	part_range(s, part, &from, &to);
-	for (i = from; i < to; i++)
-		world_sensing_read(s->sensing, part, i, &s->noise[i], s->ir[i],
-				   s->sonar[i]);
+	while ((c = atomic_fetch_add(&s->sense_next, 1)) < chunks) {
+		size_t to = (c + 1) * SENSE_CHUNK;
+
+		if (to > s->robots)
+			to = s->robots;
+		for (i = c * SENSE_CHUNK; i < to; i++)
+			world_sensing_read(s->sensing, part, i, &s->noise[i],
+					   s->ir[i], s->sonar[i]);
+	}
 }
 
 static void firmware_part(void *arg, unsigned part)
@@ -477,10 +523,21 @@ static int publish_sensors(struct sim *s, int with_image, char *err, size_t len)
 	size_t i;
 	int rc;
 
+	/* Sensing reads the world as the cameras do, and neither changes
+	 * it: with threads it runs while the cameras are drawn. */
+	world_sensing_update(s->sensing);
+	atomic_store(&s->sense_next, 0);
+	s->sense_state = SENSE_WAITING;
 	if (with_image) {
-		if (camera_rig_render_parts(s->rig, world_scene(s->world), NULL,
-					    s->lines, s->threads,
-					    run_camera_parts, s) != 0) {
+		rc = camera_rig_render_parts(s->rig, world_scene(s->world),
+					     NULL, s->lines, s->threads,
+					     run_camera_parts, s);
+		if (s->sense_state == SENSE_ON_WORKERS)
+			finish_job(s, sense_part, s);
+		else if (s->sense_state == SENSE_WAITING)
+			run_job(s, sense_part, s);
+		s->sense_state = SENSE_IDLE;
+		if (rc != 0) {
 			snprintf(err, len,
 				 "camera: OSMesa could not render "
 				 "the robots' views");
@@ -488,9 +545,10 @@ static int publish_sensors(struct sim *s, int with_image, char *err, size_t len)
 		}
 		s->image_sequence++;
 		charge(s, SIM_PHASE_CAMERA, &mark);
+	} else {
+		run_job(s, sense_part, s);
+		s->sense_state = SENSE_IDLE;
 	}
-	world_sensing_update(s->sensing);
-	run_job(s, sense_part, s);
 	charge(s, SIM_PHASE_SENSORS, &mark);
 	memset(&smp, 0, sizeof(smp));
 	smp.has_image = with_image;
