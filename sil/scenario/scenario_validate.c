@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "hal.h"
 #include "scenario/scenario.h"
 #include "scenario_error.h"
 #include "scenario_faults.h"
@@ -323,27 +324,42 @@ static int check_sensors(struct check *c)
 			   "sensors.camera.range_m");
 }
 
+/* x is a whole number, 1 or more, to rounding. */
+static int whole(double x)
+{
+	return x >= 1.0 - 1e-9 && fabs(x - round(x)) <= 1e-9 * x;
+}
+
 static int check_sim(struct check *c)
 {
 	const struct scenario *sc = c->sc;
-	double frames_per_step;
+	const double tick = HAL_TICK_DEFAULT_S;
 
 	if (check_range(c, sc->sim.src, &scenario_range_step,
 			sc->sim.physics_step_s, "sim.physics_step_s") ||
 	    check_range(c, sc->sim.src, &scenario_range_time_limit,
 			sc->sim.time_limit_s, "sim.time_limit_s"))
 		return -1;
-	/* A camera cannot take more than one frame per physics step. */
-	frames_per_step = sc->sensors.camera.frame_rate_hz *
-			  sc->sim.physics_step_s;
-	if (frames_per_step > 1.0 + 1e-9)
+	/* The simulator hands the sensors over every firmware tick, after
+	 * whole physics steps, and a frame with a tick's message: any other
+	 * step or rate would be rounded to another tick or frame rate. */
+	if (!whole(tick / sc->sim.physics_step_s))
+		return scenario_error_set(c->err, sc->path, sc->sim.src,
+					  "sim.physics_step_s (%g) must "
+					  "divide the firmware's %g s tick "
+					  "into whole steps (0.05, 0.025, "
+					  "0.01, 0.005, ...)",
+					  sc->sim.physics_step_s, tick);
+	if (!whole(1.0 / (sc->sensors.camera.frame_rate_hz * tick)))
 		return scenario_error_set(c->err, sc->path,
 					  sc->sensors.camera.src,
 					  "sensors.camera.frame_rate_hz (%g) "
-					  "is above the physics rate 1 / "
-					  "sim.physics_step_s (%g Hz)",
+					  "must divide the firmware's %g Hz "
+					  "tick rate (20, 10, 5, 4, 2.5, 2, "
+					  "1, ...): a frame goes out with a "
+					  "tick's sensor message",
 					  sc->sensors.camera.frame_rate_hz,
-					  1.0 / sc->sim.physics_step_s);
+					  1.0 / tick);
 	return 0;
 }
 

@@ -304,14 +304,32 @@ static void test_impossible_value(void **state)
 				     ROBOTS,
 			     1, 16,
 			     "arena.width must be > 0 and <= 1000 m, not -4");
+	/* Frames go out with the 20 Hz tick's message: 50 Hz and 15 Hz
+	 * would be delivered at other rates (15 Hz as one frame in 0.35 s
+	 * with 10 ms steps). */
 	fixture_expect_error(
 		"frame-rate",
 		ARENA HOME OBJECT ROBOTS
 		"sensors: {camera: {frame_rate_hz: 50}}\n"
 		"sim: {physics_step_s: 0.05}\n",
 		5, 11,
-		"sensors.camera.frame_rate_hz (50) is above the physics "
-		"rate 1 / sim.physics_step_s (20 Hz)");
+		"sensors.camera.frame_rate_hz (50) must divide the "
+		"firmware's 20 Hz tick rate (20, 10, 5, 4, 2.5, 2, 1, ...): "
+		"a frame goes out with a tick's sensor message");
+	fixture_expect_error(
+		"frame-rate-15",
+		ARENA HOME OBJECT ROBOTS
+		"sensors: {camera: {frame_rate_hz: 15}}\n",
+		5, 11,
+		"sensors.camera.frame_rate_hz (15) must divide the "
+		"firmware's 20 Hz tick rate (20, 10, 5, 4, 2.5, 2, 1, ...): "
+		"a frame goes out with a tick's sensor message");
+	/* 20 ms steps would make the firmware's 50 ms tick 60 ms. */
+	fixture_expect_error(
+		"step-20ms",
+		ARENA HOME OBJECT ROBOTS "sim: {physics_step_s: 0.02}\n", 5, 1,
+		"sim.physics_step_s (0.02) must divide the firmware's 0.05 s "
+		"tick into whole steps (0.05, 0.025, 0.01, 0.005, ...)");
 	fixture_expect_error("seed-negative",
 			     ARENA HOME OBJECT ROBOTS "sim: {seed: -1}\n", 5,
 			     13,
