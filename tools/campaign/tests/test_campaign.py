@@ -283,8 +283,8 @@ class CampaignTest(unittest.TestCase):
                               "--with-a", out_a)
         self.assertEqual(p.returncode, 2)
         self.assertIn("exp with 2 robots, seed 1, is in both", p.stderr)
-        # B's seed 6 of variant y in a second folder (b itself, variant
-        # y again, would repeat seeds): use another campaign of y's.
+        # Seed 7 run apart on both sides: B's (variant y, until 800) in
+        # folder d, A's (until 250) in folder e.
         more_b = self.campaign("""\
             scenarios: [exp.yaml]
             robots: [2]
