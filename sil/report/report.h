@@ -119,7 +119,8 @@ struct report_result {
 	double wall_time_s;      /* the only two fields that may differ */
 	double real_time_factor; /* between runs with the same seed */
 	const struct report_robot_final *robots_final; /* robots entries */
-	double time_limit_s;         /* the run's limit (scenario or --until) */
+	double time_limit_s;   /* the run's limit (scenario or --until) */
+	double physics_step_s; /* the run's step (scenario or --physics-step) */
 	const char *firmware_preset; /* the preset the parameters start from */
 	size_t param_count;          /* every firmware parameter, in order */
 	const struct report_param *params;
@@ -132,7 +133,7 @@ struct report_result {
  * seed, robots, success, interrupted, sim_time_s, time_to_home_s,
  * guide_phase_s, guides {count, positions [[x, y], ...]}, wall_time_s,
  * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...],
- * time_limit_s, firmware_preset, firmware {NAME: value, ...} (the whole
+ * time_limit_s, physics_step_s, firmware_preset, firmware {NAME: value, ...} (the whole
  * parameter set, so that the file alone reproduces the run),
  * and only when fault_count > 0: faults [{kind, robot, from_s, until_s},
  * ...] (until_s null for "to the end").

@@ -113,11 +113,13 @@ static void write_params(struct json_writer *w, const char *preset,
 	json_end_object(w);
 }
 
-/* Every firmware parameter the run used, and its time limit. */
+/* Every firmware parameter the run used, its time limit and step. */
 static void write_firmware(struct json_writer *w, const struct report_result *r)
 {
 	json_key(w, "time_limit_s");
 	json_number(w, r->time_limit_s);
+	json_key(w, "physics_step_s");
+	json_number(w, r->physics_step_s);
 	write_params(w, r->firmware_preset, r->params, r->param_count);
 }
 

@@ -48,6 +48,11 @@ void cli_usage(FILE *to)
 	      "  --print-params       print the firmware parameters the run would\n"
 	      "                       use, as result.json records them (JSON),\n"
 	      "                       and exit without running\n"
+	      "  --physics-step S     physics step in seconds instead of the\n"
+	      "                       scenario's sim.physics_step_s; it must\n"
+	      "                       divide the 0.05 s firmware tick (0.05,\n"
+	      "                       0.025, 0.01, ...). It changes the run\n"
+	      "                       (docs/performance.md)\n"
 	      "  --threads N          sense, draw the cameras' geometry and run\n"
 	      "                       the firmware on N threads (default 1);\n"
 	      "                       the result is the same for every N; pays\n"
@@ -165,7 +170,8 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		    strcmp(a, "--until") && strcmp(a, "--out") &&
 		    strcmp(a, "--snapshot-every") && strcmp(a, "--lcm-log") &&
 		    strcmp(a, "--lcm-url") && strcmp(a, "--set") &&
-		    strcmp(a, "--preset") && strcmp(a, "--threads")) {
+		    strcmp(a, "--preset") && strcmp(a, "--threads") &&
+		    strcmp(a, "--physics-step")) {
 			snprintf(err, len, "unknown option '%s' (see --help)",
 				 a);
 			return -1;
@@ -191,6 +197,10 @@ int cli_parse(int argc, char **argv, struct cli *cli, char *err, size_t len)
 		} else if (strcmp(a, "--until") == 0) {
 			if (parse_seconds(a, v, 0.0, CLI_MAX_SECONDS,
 					  &cli->until_s, err, len))
+				return -1;
+		} else if (strcmp(a, "--physics-step") == 0) {
+			if (parse_seconds(a, v, 0.0, 0.1, &cli->physics_step_s,
+					  err, len))
 				return -1;
 		} else if (strcmp(a, "--snapshot-every") == 0) {
 			if (parse_seconds(a, v, CLI_MIN_SNAPSHOT_EVERY_S,

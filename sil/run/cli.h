@@ -24,8 +24,9 @@ struct cli {
 	const char *scenario_path;
 	int has_seed;
 	uint32_t seed;
-	size_t robots;  /* 0: the scenario's count */
-	double until_s; /* 0: the scenario's limit */
+	size_t robots;         /* 0: the scenario's count */
+	double until_s;        /* 0: the scenario's limit */
+	double physics_step_s; /* 0: the scenario's */
 	const char *out_dir;
 	double snapshot_every_s;
 	const char *lcm_log;

@@ -141,6 +141,11 @@ static int run_command(int argc, char **argv, struct camera_gl *warm)
 	for (i = 0; i < cli.set_count; i++)
 		if (scenario_firmware_set(sc, cli.sets[i], &serr) != 0)
 			goto bad_scenario;
+	/* Before --print-params, so that a campaign's check of its variants
+	 * meets a bad step too. */
+	if (cli.physics_step_s > 0.0 &&
+	    scenario_set_physics_step(sc, cli.physics_step_s, &serr) != 0)
+		goto bad_scenario;
 	if (cli.print_params) {
 		rc = print_params(sc);
 		goto out;

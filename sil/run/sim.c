@@ -724,6 +724,7 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 	r.robots_final = fin;
 	r.time_limit_s = s->opt.until_s > 0.0 ? s->opt.until_s :
 						s->sc->sim.time_limit_s;
+	r.physics_step_s = s->sc->sim.physics_step_s;
 	r.firmware_preset = s->sc->firmware.preset;
 	r.param_count = sim_firmware_params(&s->sc->firmware.params, params,
 					    values);

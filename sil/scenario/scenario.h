@@ -206,10 +206,19 @@ struct scenario *scenario_load(const char *path, struct scenario_error *err);
  * *err with the offending value's source position. Returns 0 or -1.
  * Robot poses are checked whenever there are any (explicit or placed);
  * without them the start area must lie in the arena and could hold the
- * robots. The object must not touch Home. A camera frame rate above
- * 1 / physics_step_s is refused.
+ * robots. The object must not touch Home. A physics step that does not
+ * divide the firmware's 50 ms tick into whole steps, or a camera frame
+ * rate that does not divide its 20 Hz, is refused.
  */
 int scenario_validate(const struct scenario *sc, struct scenario_error *err);
+
+/*
+ * Set the physics step to step_s (the --physics-step option). Returns 0,
+ * or -1 with *err, the scenario as it was, when the step is out of (0,
+ * 0.1] s or does not divide the 50 ms tick into whole steps.
+ */
+int scenario_set_physics_step(struct scenario *sc, double step_s,
+			      struct scenario_error *err);
 
 /*
  * Set the robot count to n (the --robots option) and drop explicit poses

@@ -330,6 +330,31 @@ static int whole(double x)
 	return x >= 1.0 - 1e-9 && fabs(x - round(x)) <= 1e-9 * x;
 }
 
+/* The step divides the firmware's tick into whole steps. */
+static int divides_tick(double step_s)
+{
+	return whole(HAL_TICK_DEFAULT_S / step_s);
+}
+
+int scenario_set_physics_step(struct scenario *sc, double step_s,
+			      struct scenario_error *err)
+{
+	struct scenario_src nowhere = { 0, 0 };
+
+	if (!sc)
+		return scenario_error_set(err, "", nowhere, "no scenario");
+	if (!scenario_range_contains(&scenario_range_step, step_s) ||
+	    !divides_tick(step_s))
+		return scenario_error_set(err, sc->path, nowhere,
+					  "the physics step must divide the "
+					  "firmware's %g s tick into whole "
+					  "steps (0.05, 0.025, 0.01, 0.005, "
+					  "...), not %g s",
+					  HAL_TICK_DEFAULT_S, step_s);
+	sc->sim.physics_step_s = step_s;
+	return 0;
+}
+
 static int check_sim(struct check *c)
 {
 	const struct scenario *sc = c->sc;
@@ -343,7 +368,7 @@ static int check_sim(struct check *c)
 	/* The simulator hands the sensors over every firmware tick, after
 	 * whole physics steps, and a frame with a tick's message: any other
 	 * step or rate would be rounded to another tick or frame rate. */
-	if (!whole(tick / sc->sim.physics_step_s))
+	if (!divides_tick(sc->sim.physics_step_s))
 		return scenario_error_set(c->err, sc->path, sc->sim.src,
 					  "sim.physics_step_s (%g) must "
 					  "divide the firmware's %g s tick "

@@ -52,6 +52,7 @@ static struct report_result known_result(void)
 		.real_time_factor = 812.5 / 4.5,
 		.robots_final = finals,
 		.time_limit_s = 900,
+		.physics_step_s = 0.025,
 		.firmware_preset = "thesis",
 		.param_count = 3,
 		.params = params,
@@ -85,6 +86,7 @@ static const char known_json[] =
 	"\"yaw\": null, \"guide\": false}\n"
 	"  ],\n"
 	"  \"time_limit_s\": 900,\n"
+	"  \"physics_step_s\": 0.025,\n"
 	"  \"firmware_preset\": \"thesis\",\n"
 	"  \"firmware\": {\n"
 	"    \"guide_spacing_m\": 0.3,\n"
@@ -171,6 +173,7 @@ static void test_nulls_when_not_reached(void **state)
 		.wall_time_s = NAN,
 		.real_time_factor = INFINITY,
 		.time_limit_s = 10,
+		.physics_step_s = 0.01,
 	};
 	char *text;
 
@@ -194,6 +197,7 @@ static void test_nulls_when_not_reached(void **state)
 			    "  \"real_time_factor\": null,\n"
 			    "  \"robots_final\": [],\n"
 			    "  \"time_limit_s\": 10,\n"
+			    "  \"physics_step_s\": 0.01,\n"
 			    "  \"firmware_preset\": null,\n"
 			    "  \"firmware\": {}\n"
 			    "}\n");

@@ -38,11 +38,14 @@ static void every_option(void **state)
 		"l.log",
 		"--lcm-url",
 		"memq://",
+		"--physics-step",
+		"0.025",
 		"--quiet"
 	};
 
 	(void)state;
-	assert_int_equal(parse(17, argv), 0);
+	assert_int_equal(parse(19, argv), 0);
+	assert_true(cli.physics_step_s == 0.025);
 	assert_string_equal(cli.scenario_path, "scenarios/exp2.yaml");
 	assert_true(cli.has_seed);
 	assert_int_equal(cli.seed, 7);
@@ -64,6 +67,7 @@ static void defaults(void **state)
 	assert_false(cli.has_seed);
 	assert_int_equal(cli.robots, 0);
 	assert_true(cli.until_s == 0.0);
+	assert_true(cli.physics_step_s == 0.0);
 	assert_null(cli.out_dir);
 	assert_false(cli.quiet);
 }
@@ -119,6 +123,8 @@ static void mistakes_are_named(void **state)
 	const char *zero_robots[] = { "sil_run", "a.yaml", "--robots", "0" };
 	const char *bad_until[] = { "sil_run", "a.yaml", "--until", "-1" };
 	const char *nan_until[] = { "sil_run", "a.yaml", "--until", "nan" };
+	const char *big_step[] = { "sil_run", "a.yaml", "--physics-step",
+				   "0.2" };
 	const char *snap_no_out[] = { "sil_run", "a.yaml", "--snapshot-every",
 				      "10" };
 
@@ -132,6 +138,9 @@ static void mistakes_are_named(void **state)
 	expect_error(4, zero_robots, "--robots");
 	expect_error(4, bad_until, "--until: '-1'");
 	expect_error(4, nan_until, "--until: 'nan'");
+	/* 0.1 s at most, as sim.physics_step_s (whether it divides the
+	 * 50 ms tick is the scenario's check, test_scenario_errors). */
+	expect_error(4, big_step, "--physics-step: '0.2' is more than 0.1 s");
 	expect_error(4, snap_no_out, "--snapshot-every needs --out");
 }
 

@@ -336,6 +336,26 @@ static void test_impossible_value(void **state)
 			     "sim.seed must be >= 0 and <= 4294967295, not -1");
 }
 
+/* --physics-step: 25 ms divides the 50 ms tick, 20 ms does not (the
+ * tick would become 60 ms), 0.2 s is out of range; a refused step leaves
+ * the scenario's. */
+static void test_physics_step_override(void **state)
+{
+	struct scenario *sc = fixture_load("step", ARENA HOME OBJECT ROBOTS);
+	struct scenario_error err;
+
+	(void)state;
+	assert_int_equal(scenario_set_physics_step(sc, 0.025, &err), 0);
+	assert_true(sc->sim.physics_step_s == 0.025);
+	assert_int_equal(scenario_set_physics_step(sc, 0.02, &err), -1);
+	assert_non_null(strstr(err.message, "must divide the firmware's 0.05 s "
+					    "tick into whole steps"));
+	assert_non_null(strstr(err.message, "not 0.02 s"));
+	assert_int_equal(scenario_set_physics_step(sc, 0.2, &err), -1);
+	assert_true(sc->sim.physics_step_s == 0.025);
+	scenario_free(sc);
+}
+
 static void test_outside_arena(void **state)
 {
 	(void)state;
@@ -537,6 +557,7 @@ int main(void)
 		cmocka_unit_test(test_missing_required),
 		cmocka_unit_test(test_wrong_type),
 		cmocka_unit_test(test_impossible_value),
+		cmocka_unit_test(test_physics_step_override),
 		cmocka_unit_test(test_outside_arena),
 		cmocka_unit_test(test_inside_wall_or_block),
 		cmocka_unit_test(test_overlapping_starts),

@@ -10,7 +10,7 @@ import re
 import yaml
 
 ROOT_KEYS = ("scenarios", "robots", "seeds", "until", "variants")
-VARIANT_KEYS = ("name", "preset", "firmware")
+VARIANT_KEYS = ("name", "preset", "firmware", "sim")
 SEED_MAX = 4294967295
 ROBOTS_MAX = 4096
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
@@ -38,12 +38,13 @@ class Variant:
     (name, VALUE text as sil_run --set reads it, yaml key node)."""
 
     def __init__(self, name, preset=None, sets=(), preset_node=None,
-                 node=None):
+                 node=None, physics_step=None):
         self.name = name
         self.preset = preset
         self.sets = list(sets)
         self.preset_node = preset_node
         self.node = node
+        self.physics_step = physics_step  # sim.physics_step_s, or None
 
     def sil_run_args(self):
         args = []
@@ -51,11 +52,16 @@ class Variant:
             args += ["--preset", self.preset]
         for name, text, _ in self.sets:
             args += ["--set", "%s=%s" % (name, text)]
+        if self.physics_step is not None:
+            args += ["--physics-step", repr(self.physics_step)]
         return args
 
     def describe(self):
-        return {"name": self.name, "preset": self.preset,
-                "firmware": {n: t for n, t, _ in self.sets}}
+        out = {"name": self.name, "preset": self.preset,
+               "firmware": {n: t for n, t, _ in self.sets}}
+        if self.physics_step is not None:
+            out["sim"] = {"physics_step_s": self.physics_step}
+        return out
 
 
 class Campaign:
@@ -253,7 +259,15 @@ def _variant(r, node, index, names):
             seen.add(k.value)
             sets.append((k.value, _flow_text(r, v, "%s.firmware.%s"
                                              % (what, k.value)), k))
-    return Variant(name, preset, sets, preset_node, node)
+    step = None
+    if "sim" in keys:
+        sim = r.mapping(keys["sim"][1], what + ".sim", ("physics_step_s",))
+        if "physics_step_s" not in sim:
+            r.fail(keys["sim"][1], "%s.sim: the only key is "
+                   "'physics_step_s'" % what)
+        step = r.number(sim["physics_step_s"][1],
+                        what + ".sim.physics_step_s")
+    return Variant(name, preset, sets, preset_node, node, step)
 
 
 def load(path):
@@ -312,7 +326,7 @@ def load(path):
         names = {}
         vnode = keys["variants"][1]
         if not isinstance(vnode, yaml.SequenceNode) or not vnode.value:
-            r.fail(vnode, "variants: expected a list of {name, preset, "
+            r.fail(vnode, "variants: expected a list of {name, preset, sim, "
                    "firmware}, found %s" % ("an empty list" if isinstance(
                        vnode, yaml.SequenceNode) else _type_name(vnode)))
         for i, item in enumerate(vnode.value):

@@ -14,7 +14,7 @@ RUN_COLUMNS = ["run", "scenario", "scenario_path", "robots", "variant",
                "seed", "until", "state", "exit_code", "log", "success",
                "time_to_home_s", "sim_time_s", "guide_phase_s", "guides",
                "guide_positions", "interrupted", "time_limit_s",
-               "wall_time_s", "real_time_factor", "robots_final",
+               "physics_step_s", "wall_time_s", "real_time_factor", "robots_final",
                "firmware_preset", "object_moved_m", "object_first_moved_s",
                "object_end_x", "object_end_y", "object_gap_m",
                "object_end"]
@@ -68,6 +68,8 @@ def collect(root):
                 "guide_positions": result["guides"]["positions"],
                 "interrupted": result["interrupted"],
                 "time_limit_s": result["time_limit_s"],
+                # Not in the result.json of sil_run before 2026-12-22.
+                "physics_step_s": result.get("physics_step_s"),
                 "wall_time_s": result["wall_time_s"],
                 "real_time_factor": result["real_time_factor"],
                 "robots_final": result["robots_final"]})

@@ -50,6 +50,7 @@ class SpecTest(unittest.TestCase):
               - {name: ours}
               - {name: thesis, preset: thesis}
               - {name: strict, firmware: {abandon_on_any_robot: 1}}
+              - {name: step25, sim: {physics_step_s: 0.025}}
             """)
         self.assertEqual(c.scenarios, [os.path.join(self.dir.name, "a.yaml"),
                                        os.path.join(self.dir.name, "b.yaml")])
@@ -57,10 +58,14 @@ class SpecTest(unittest.TestCase):
         self.assertEqual(c.seeds, [1, 2, 3, 42])
         self.assertEqual(c.until, 3600.0)
         self.assertEqual([v.name for v in c.variants],
-                         ["ours", "thesis", "strict"])
+                         ["ours", "thesis", "strict", "step25"])
         self.assertEqual(c.variants[1].sil_run_args(), ["--preset", "thesis"])
         self.assertEqual(c.variants[2].sil_run_args(),
                          ["--set", "abandon_on_any_robot=1"])
+        self.assertEqual(c.variants[3].sil_run_args(),
+                         ["--physics-step", "0.025"])
+        self.assertEqual(c.variants[3].describe()["sim"],
+                         {"physics_step_s": 0.025})
 
     def test_minimal_file_and_single_values(self):
         c = self.load("scenarios: a.yaml\nseeds: 1-50\nrobots: 3\n")
@@ -91,6 +96,14 @@ class SpecTest(unittest.TestCase):
         self.assertNotEqual(a, c)
 
     def test_bad_files(self):
+        self.assertError("scenarios: [a.yaml]\nseeds: 1\nvariants:\n"
+                         "  - {name: x, sim: {physics_step: 0.02}}\n", 4, 21,
+                         "unknown key 'physics_step' in variants[0].sim "
+                         "(did you mean 'physics_step_s'?)")
+        self.assertError("scenarios: [a.yaml]\nseeds: 1\nvariants:\n"
+                         "  - {name: x, sim: {physics_step_s: -1}}\n", 4,
+                         37, "variants[0].sim.physics_step_s must be a "
+                         "positive number of seconds, not -1")
         self.assertError("scenarios: [a.yaml]\nseed: 1\n", 2, 1,
                          "unknown key 'seed' in the campaign (did you mean "
                          "'seeds'?)")
