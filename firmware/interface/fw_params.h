@@ -85,6 +85,11 @@ struct fw_params {
 	float guide_spacing_home_m;   /* stop this far from Home ... */
 	float guide_spacing_m;        /* ... or from the previous guide */
 	float guide_join_m;           /* object this close: join the pushers */
+	float guide_at_object_m;      /* a guide seen beside the object (spans
+				      within los_margin_px) and no farther
+				      than it plus this is no goal: a live
+				      one joins or leads on, one that died
+				      stays; 0 = every guide is a goal */
 	uint16_t los_margin_px;       /* a robot this close to the goal's span
 				      stands in the line of sight */
 	uint8_t abandon_on_any_robot; /* 1: thesis's strict rule (any robot

@@ -79,6 +79,7 @@ struct fw_params fw_params_default(void)
 	p.guide_spacing_home_m = 6.0f;
 	p.guide_spacing_m = 5.5f;
 	p.guide_join_m = 1.0f;
+	p.guide_at_object_m = 0.0f;
 	p.los_margin_px = 2;
 	p.abandon_on_any_robot = 0;
 	p.explore_goal_timeout_s = 900.0f;

@@ -44,6 +44,50 @@ static int widest_blob(const struct hal_camera_frame *f, int colour)
 	return best;
 }
 
+static void fill_target(struct percept_target *t,
+			const struct hal_camera_frame *f,
+			const struct hal_blob *b, float diameter_m);
+
+/* A guide standing at the object: its span within los_margin_px of the
+ * object's, and no farther than the object plus guide_at_object_m. */
+static int guide_at_object(const struct fw_params *p,
+			   const struct hal_camera_frame *f,
+			   const struct hal_blob *b,
+			   const struct percept_target *object)
+{
+	struct percept_target g;
+
+	if (p->guide_at_object_m <= 0.0f || !object->visible ||
+	    (int)b->last_px + p->los_margin_px < (int)object->first_px ||
+	    (int)b->first_px > (int)object->last_px + p->los_margin_px)
+		return 0;
+	fill_target(&g, f, b, p->robot_diameter_m);
+	return g.distance_m <= object->distance_m + p->guide_at_object_m;
+}
+
+/* The widest orange blob, the nearest guide, but none standing at the
+ * object: a live guide there is joining the pushers or leading the object
+ * on, and one that died stays orange there for ever. -1: none. */
+static int goal_guide_blob(const struct fw_params *p,
+			   const struct hal_camera_frame *f,
+			   const struct percept_target *object)
+{
+	int best = -1, i;
+
+	for (i = 0;
+	     i < f->blob_count[HAL_COLOUR_ORANGE] && i < HAL_CAMERA_MAX_BLOBS;
+	     i++) {
+		const struct hal_blob *b = &f->blobs[HAL_COLOUR_ORANGE][i];
+
+		if (guide_at_object(p, f, b, object))
+			continue;
+		if (best < 0 ||
+		    b->width_px > f->blobs[HAL_COLOUR_ORANGE][best].width_px)
+			best = i;
+	}
+	return best;
+}
+
 /* Distance to a thing of the given diameter that spans width_rad. */
 static float distance_from_width(float diameter_m, float width_rad)
 {
@@ -194,7 +238,7 @@ void percept_update(struct percept *pc, const struct fw_params *p,
 		fill_target(&pc->home, frame, &span, p->home_diameter_m);
 	if (whole_span(frame, HAL_COLOUR_BLUE, &span))
 		fill_target(&pc->object, frame, &span, p->object_diameter_m);
-	b = widest_blob(frame, HAL_COLOUR_ORANGE);
+	b = goal_guide_blob(p, frame, &pc->object);
 	if (b >= 0)
 		fill_target(&pc->guide, frame,
 			    &frame->blobs[HAL_COLOUR_ORANGE][b],

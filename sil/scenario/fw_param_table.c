@@ -69,6 +69,7 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(guide_spacing_home_m, 1),
 	METRES(guide_spacing_m, 1),
 	METRES(guide_join_m, 0),
+	METRES(guide_at_object_m, 0),
 	ROW(los_margin_px, FW_PARAM_UINT16, 0, 4096, 0, " px"),
 	SWITCH(abandon_on_any_robot),
 	SECONDS(explore_goal_timeout_s, 0),

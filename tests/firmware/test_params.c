@@ -61,6 +61,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(guide_spacing_home_m, 6.0f);
 	EQ(guide_spacing_m, 5.5f);
 	EQ(guide_join_m, 1.0f);
+	EQ(guide_at_object_m, 0.0f);
 	EQ(los_margin_px, 2);
 	EQ(abandon_on_any_robot, 0);
 	EQ(explore_goal_timeout_s, 900.0f);

@@ -98,6 +98,41 @@ static void nearest_guide_is_the_widest(void **state)
 	assert_true(pc.guide.distance_m < 1.5f);
 }
 
+/* guide_at_object_m (0.6 m here): a guide beside the object (2 m off,
+ * 27 px wide, the guide's blob touching its right edge) and no farther
+ * than 2.6 m is no goal; off (0, the default) it is the nearest guide. */
+static void a_guide_at_the_object_is_no_goal(void **state)
+{
+	(void)state;
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 2.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 2.2f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, 0.35f, 0.128f, 5.0f);
+	sense();
+	assert_true(pc.guide.visible && pc.guide.distance_m < 3.0f);
+	p.guide_at_object_m = 0.6f;
+	sense();
+	assert_true(pc.goal.visible && pc.goal.distance_m > 4.0f);
+	assert_true(pc.goal.bearing_rad > 0.0f);
+	/* Alone, it leaves no guide in view. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 2.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 2.2f);
+	sense();
+	assert_false(pc.guide.visible);
+	assert_false(pc.goal.visible);
+	/* Farther than the object plus 0.6 m it stands beyond: a goal. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 2.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 3.0f);
+	sense();
+	assert_true(pc.goal.visible && pc.goal.distance_m > 2.6f);
+	/* Without the object in view there is nothing to stand at. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 2.2f);
+	sense();
+	assert_true(pc.goal.visible);
+}
+
 static void sonar_sides_and_nearest(void **state)
 {
 	const int16_t sonar[HAL_SONAR_COUNT] = { 120, 80, 30, -1, 200 };
@@ -425,6 +460,7 @@ int main(void)
 		cmocka_unit_test_setup(object_cut_by_robots_counts_whole, setup),
 		cmocka_unit_test_setup(distance_follows_apparent_width, setup),
 		cmocka_unit_test_setup(goal_is_home_before_any_guide, setup),
+		cmocka_unit_test_setup(a_guide_at_the_object_is_no_goal, setup),
 		cmocka_unit_test_setup(nearest_guide_is_the_widest, setup),
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
 		cmocka_unit_test_setup(robots_before_the_object, setup),
