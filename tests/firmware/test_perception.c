@@ -126,11 +126,17 @@ static void a_guide_at_the_object_is_no_goal(void **state)
 	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 3.0f);
 	sense();
 	assert_true(pc.goal.visible && pc.goal.distance_m > 2.6f);
-	/* Without the object in view there is nothing to stand at. */
+	/* Without the object in view there is nothing to stand at, even for
+	 * a near guide at the image's left edge, where an unseen object's
+	 * empty span would be. */
 	fake_hal_clear_blobs(&h);
 	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 2.2f);
 	sense();
 	assert_true(pc.goal.visible);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_blob(&h, HAL_COLOUR_ORANGE, 0, 40); /* about 0.4 m */
+	sense();
+	assert_true(pc.goal.visible && pc.goal.distance_m < 0.6f);
 }
 
 static void sonar_sides_and_nearest(void **state)
