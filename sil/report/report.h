@@ -133,8 +133,9 @@ struct report_result {
  * seed, robots, success, interrupted, sim_time_s, time_to_home_s,
  * guide_phase_s, guides {count, positions [[x, y], ...]}, wall_time_s,
  * real_time_factor, robots_final [{id, state, x, y, yaw, guide}, ...],
- * time_limit_s, physics_step_s, firmware_preset, firmware {NAME: value, ...} (the whole
- * parameter set, so that the file alone reproduces the run),
+ * time_limit_s, physics_step_s, firmware_preset, firmware {NAME: value,
+ * ...} (the whole parameter set, so that the file alone reproduces the
+ * run),
  * and only when fault_count > 0: faults [{kind, robot, from_s, until_s},
  * ...] (until_s null for "to the end").
  * Numbers carry the fewest digits that read back as the same double.
