@@ -101,7 +101,11 @@ struct report_param {
 struct report_fault {
 	const char *kind; /* "death", "ir_stuck", ... */
 	size_t robot;
-	double from_s, until_s; /* until_s infinite: to the end (null) */
+	double from_s, until_s;     /* until_s infinite: to the end (null) */
+	bool began;                 /* the run reached from_s; if not, the two
+				   below are written as null */
+	const char *state_at_start; /* the robot's state as it began */
+	bool guide_at_start;        /* ... and whether it stood as a guide */
 };
 
 struct report_result {
@@ -136,8 +140,9 @@ struct report_result {
  * time_limit_s, physics_step_s, firmware_preset, firmware {NAME: value,
  * ...} (the whole parameter set, so that the file alone reproduces the
  * run),
- * and only when fault_count > 0: faults [{kind, robot, from_s, until_s},
- * ...] (until_s null for "to the end").
+ * and only when fault_count > 0: faults [{kind, robot, from_s, until_s,
+ * state, guide}, ...] (until_s null for "to the end"; state and guide the
+ * robot's as the fault began, null if the run stopped before).
  * Numbers carry the fewest digits that read back as the same double.
  * Strings are escaped, and bytes that are not valid UTF-8 become U+FFFD.
  * Fails on a NULL argument, out of memory or any file error.

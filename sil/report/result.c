@@ -66,6 +66,16 @@ static void write_faults(struct json_writer *w, const struct report_result *r)
 		json_number(w, r->faults[i].from_s);
 		json_key(w, "until_s");
 		json_number(w, r->faults[i].until_s);
+		json_key(w, "state");
+		if (r->faults[i].began && r->faults[i].state_at_start != NULL)
+			json_string(w, r->faults[i].state_at_start);
+		else
+			json_null(w);
+		json_key(w, "guide");
+		if (r->faults[i].began)
+			json_bool(w, r->faults[i].guide_at_start);
+		else
+			json_null(w);
 		json_end_object(w);
 	}
 	json_end_array(w);

@@ -50,6 +50,13 @@ struct sim_pool {
 	void *arg;
 };
 
+/* What the robot a fault struck was doing when it struck. */
+struct fault_onset {
+	bool began;
+	bool guide;        /* standing as a guide */
+	const char *state; /* robot_state(): static */
+};
+
 struct sim {
 	const struct scenario *sc;
 	struct sim_options opt;
@@ -57,6 +64,7 @@ struct sim {
 	struct camera_rig *rig;
 	struct sensor_bus *bus;
 	struct sim_faults *faults;
+	struct fault_onset *onset; /* per fault: its robot when it began */
 	struct sim_actuators act;
 	size_t robots;
 	struct fw *fw;           /* one firmware instance per robot */
@@ -313,6 +321,7 @@ void sim_destroy(struct sim *s)
 	report_animation_discard(s->gif);
 	sensor_bus_destroy(s->bus);
 	sim_faults_destroy(s->faults);
+	free(s->onset);
 	camera_rig_destroy(s->rig);
 	world_destroy(s->world);
 	free(s->guide_at);
@@ -369,7 +378,7 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	const struct scenario_camera *cam = &sc->sensors.camera;
 	struct camera_params cp;
 	struct sim *s;
-	size_t i;
+	size_t i, fault_count;
 
 	s = calloc(1, sizeof(*s));
 	if (s == NULL) {
@@ -434,6 +443,10 @@ struct sim *sim_create(const struct scenario *sc, const struct sim_options *opt,
 	s->faults = sim_faults_create(sc, s->world, s->bus, err, len);
 	if (s->faults == NULL)
 		goto fail;
+	(void)sim_faults_list(s->faults, &fault_count);
+	s->onset = calloc(fault_count ? fault_count : 1, sizeof(*s->onset));
+	if (s->onset == NULL)
+		goto out_of_memory;
 
 	sensor_bus_set_time(s->bus, 0.0);
 	for (i = 0; i < s->robots; i++) {
@@ -615,6 +628,24 @@ static const char *robot_state(const struct sim *s, size_t i)
 					       fw_state_name(&s->fw[i]);
 }
 
+/* Before the faults due at t act: what each robot they strike is doing. */
+static void note_fault_onsets(struct sim *s, double t)
+{
+	const struct scenario_fault *sched;
+	size_t i, count;
+
+	sched = sim_faults_list(s->faults, &count);
+	for (i = 0; i < count; i++) {
+		struct fault_onset *o = &s->onset[i];
+
+		if (o->began || sched[i].from_s > t)
+			continue;
+		o->began = true;
+		o->guide = fw_is_guide(&s->fw[sched[i].robot]);
+		o->state = robot_state(s, sched[i].robot);
+	}
+}
+
 static int sample_trajectories(struct sim *s, double t)
 {
 	struct world_pose o = world_object_pose(s->world);
@@ -707,6 +738,9 @@ static int write_outputs(struct sim *s, const struct sim_summary *sum,
 		faults[i].robot = sched[i].robot;
 		faults[i].from_s = sched[i].from_s;
 		faults[i].until_s = sched[i].until_s;
+		faults[i].began = s->onset[i].began;
+		faults[i].guide_at_start = s->onset[i].guide;
+		faults[i].state_at_start = s->onset[i].state;
 	}
 	memset(&r, 0, sizeof(r));
 	r.scenario = s->sc->path;
@@ -804,6 +838,7 @@ void sim_run(struct sim *s, volatile sig_atomic_t *stop,
 			out->outcome = SIM_INTERRUPTED;
 			break;
 		}
+		note_fault_onsets(s, t);
 		sim_faults_update(s->faults, t);
 		if (k % fw_every == 0) {
 			sensor_bus_set_time(s->bus, t);

@@ -126,19 +126,23 @@ static void test_known_result(void **state)
 	assert_int_equal(count_entries(dir), 1);
 }
 
-/* The faults, last (after the firmware), only when there are some. */
+/* The faults, last (after the firmware), only when there are some, each
+ * with what its robot was doing as it began; one the run never reached
+ * has nulls there. */
 static void test_faults_listed(void **state)
 {
 	static const struct report_fault faults[] = {
-		{ "death", 3, 612.25, INFINITY },
-		{ "camera_dark", 0, 10, 20.5 },
+		{ "death", 3, 612.25, INFINITY, true, "guide/light-and-turn",
+		  true },
+		{ "camera_dark", 0, 10, 20.5, true, "push/push-object", false },
+		{ "death", 5, 4000, INFINITY, false, NULL, false },
 	};
 	const char *dir = scratch_dir("faults");
 	struct report_result r = known_result();
 	char *text;
 
 	(void)state;
-	r.fault_count = 2;
+	r.fault_count = 3;
 	r.faults = faults;
 	text = write_and_read(dir, &r);
 	assert_non_null(strstr(
@@ -147,9 +151,13 @@ static void test_faults_listed(void **state)
 		"  },\n"
 		"  \"faults\": [\n"
 		"    {\"kind\": \"death\", \"robot\": 3, \"from_s\": 612.25, "
-		"\"until_s\": null},\n"
+		"\"until_s\": null, \"state\": \"guide/light-and-turn\", "
+		"\"guide\": true},\n"
 		"    {\"kind\": \"camera_dark\", \"robot\": 0, \"from_s\": 10, "
-		"\"until_s\": 20.5}\n"
+		"\"until_s\": 20.5, \"state\": \"push/push-object\", "
+		"\"guide\": false},\n"
+		"    {\"kind\": \"death\", \"robot\": 5, \"from_s\": 4000, "
+		"\"until_s\": null, \"state\": null, \"guide\": null}\n"
 		"  ]\n"
 		"}\n"));
 	free(text);

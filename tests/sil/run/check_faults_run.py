@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """sil_run with faults, as a user runs it: a robot killed at 2 s stops
 where it is and reports "dead"; random deaths are the same for the same
-seed and others for another seed, and result.json lists them; a fault of a
-robot --robots removes is refused (exit 2).
+seed and others for another seed, and result.json lists them, each with
+what its robot was doing as it began (null for one the run never reached);
+a fault of a robot --robots removes is refused (exit 2).
 Usage: check_faults_run.py SIL_RUN WORK_DIR"""
 
 import json
@@ -20,6 +21,7 @@ robots:
     - {position: [1.6, 2.3], heading: 90}
 faults:
   - {kind: death, robot: 0, at: 2}
+  - {kind: death, robot: 1, at: 20}
 """
 
 RANDOM = """arena: {width: 4, height: 4}
@@ -76,8 +78,19 @@ def main():
     with open(os.path.join(out, "result.json")) as f:
         res = json.load(f)
     check(res["robots_final"][0]["state"] == "dead", "final state dead")
-    check(res["faults"] == [{"kind": "death", "robot": 0, "from_s": 2,
-                             "until_s": None}], "result.json faults")
+    # Robot 0 faces the object (29 degrees right) and turns left on the
+    # spot: Home, 108 degrees left, is in view within a second, so at 2 s
+    # it pushes (docs/firmware.md, Check Home & Object). Robot 1's death at
+    # 20 s is never reached.
+    f0, f1 = res["faults"]
+    check({k: f0[k] for k in ("kind", "robot", "from_s", "until_s",
+                              "guide")} ==
+          {"kind": "death", "robot": 0, "from_s": 2, "until_s": None,
+           "guide": False} and f0["state"].startswith("push/"),
+          "result.json: robot 0 died pushing: %s" % f0)
+    check(f1 == {"kind": "death", "robot": 1, "from_s": 20,
+                 "until_s": None, "state": None, "guide": None},
+          "result.json: a death never reached has no state: %s" % f1)
 
     schedules = []
     for name, seed in (("a", "5"), ("b", "5"), ("c", "6")):
@@ -105,7 +118,7 @@ def main():
         f.write("  - {kind: camera_dark, robot: 2}\n")
     r = subprocess.run([sil_run, death, "--robots", "2", "--quiet"],
                        capture_output=True, text=True)
-    check(r.returncode == 2 and "death.yaml:11:5: faults[1]: robot 2 does "
+    check(r.returncode == 2 and "death.yaml:12:5: faults[2]: robot 2 does "
           "not exist: the run has 2 robots" in r.stderr,
           "--robots 2 refuses a fault of robot 2: %s" % r.stderr.strip())
     return 1 if failures else 0

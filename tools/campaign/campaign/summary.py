@@ -17,14 +17,17 @@ RUN_COLUMNS = ["run", "scenario", "scenario_path", "robots", "variant",
                "physics_step_s", "wall_time_s", "real_time_factor", "robots_final",
                "firmware_preset", "object_moved_m", "object_first_moved_s",
                "object_end_x", "object_end_y", "object_gap_m",
-               "object_end"]
+               "object_end", "faults", "faults_on_guides"]
 GROUP_COLUMNS = ["scenario", "robots", "variant", "runs", "done", "failed",
                  "missing", "successes", "success_rate", "success_ci_lo",
                  "success_ci_hi", "time_median_s", "time_median_ci_lo_s",
                  "time_median_ci_hi_s", "time_q1_s",
                  "time_q3_s", "time_best_s", "guide_phase_median_s",
                  "guides_median", "left_never_moved", "left_in_the_open",
-                 "left_against_a_wall", "left_in_a_corner"]
+                 "left_against_a_wall", "left_in_a_corner",
+                 "runs_with_faults", "runs_guide_struck",
+                 "successes_guide_struck", "runs_no_guide_struck",
+                 "successes_no_guide_struck"]
 
 
 def _cell(v):
@@ -73,6 +76,7 @@ def collect(root):
                 "wall_time_s": result["wall_time_s"],
                 "real_time_factor": result["real_time_factor"],
                 "robots_final": result["robots_final"]})
+            row.update(_faults_of(result))
             row.update(outcome.of_run(
                 os.path.join(runs_mod.run_dir(root, run), "object.csv"),
                 outcome.load_scenario(run["scenario"], scenarios),
@@ -81,6 +85,18 @@ def collect(root):
             row["fw." + name] = value
         rows.append(row)
     return doc, rows
+
+
+def _faults_of(result):
+    """How many faults the run had, and how many struck a robot standing
+    as a guide (result.json's faults[].guide, written by sil_run since
+    2026-12-22; None for older results, which do not say)."""
+    faults = result.get("faults") or []
+    known = all("guide" in f for f in faults)
+    return {"faults": len(faults),
+            "faults_on_guides": sum(1 for f in faults
+                                    if f.get("guide") is True)
+            if known else None}
 
 
 def group_key(row):
@@ -106,6 +122,9 @@ def group_stats(key, members):
     med_lo, med_hi = stats.median_ci(times)
     lo, hi = stats.wilson(len(ok), len(done))
     left = [r.get("object_end") for r in done if not r["success"]]
+    struck = [r for r in done if r.get("faults_on_guides")]
+    spared = [r for r in done if r.get("faults") and
+              r.get("faults_on_guides") == 0]
     return {
         "scenario": key[0], "robots": key[1], "variant": key[2],
         "runs": len(members), "done": len(done),
@@ -124,6 +143,12 @@ def group_stats(key, members):
         "left_in_the_open": left.count("in the open"),
         "left_against_a_wall": left.count("against a wall"),
         "left_in_a_corner": left.count("in a corner"),
+        "runs_with_faults": sum(1 for r in done if r.get("faults")),
+        "runs_guide_struck": len(struck),
+        "successes_guide_struck": sum(1 for r in struck if r["success"]),
+        "runs_no_guide_struck": sum(1 for r in spared),
+        "successes_no_guide_struck": sum(1 for r in spared
+                                         if r["success"]),
         "times": times, "phases": phases}
 
 
@@ -220,6 +245,7 @@ def markdown(doc, table, rows, figures):
             out.append("- [`%s`](runs/%s/replay.html): stopped at %s s%s"
                        % (r["run"], r["run"], _num(r["sim_time_s"]),
                           where))
+    out += _faults_section(table)
     if rows:
         out += ["", "Every run's replay is `runs/<run>/replay.html`."]
     if missing:
@@ -231,6 +257,40 @@ def markdown(doc, table, rows, figures):
             out.append("![%s](%s)" % (title, rel))
             out.append("")
     return "\n".join(out).rstrip() + "\n"
+
+
+def _share(k, n):
+    return "–" if not n else "%d of %d (%.0f %%)" % (k, n, 100.0 * k / n)
+
+
+def _faults_section(table):
+    """Runs with faults, split by whether one struck a standing guide: a
+    dead guide stays orange where it stopped, so it is the fault most
+    likely to cost a run (docs/experiments.md, robots that die)."""
+    with_faults = [g for g in table if g["runs_with_faults"]]
+    if not with_faults:
+        return []
+    out = ["", "## Runs with faults", "",
+           "Split by whether a fault struck a robot standing as a guide "
+           "(result.json's `faults[].guide`, as the fault began).", "",
+           "| scenario | robots | variant | runs with faults | a guide "
+           "struck: reached Home | no guide struck: reached Home |",
+           "|---|---:|---|---:|---|---|"]
+    unknown = 0
+    for g in with_faults:
+        unknown += g["runs_with_faults"] - g["runs_guide_struck"] - \
+            g["runs_no_guide_struck"]
+        out.append("| %s | %s | %s | %d | %s | %s |" % (
+            g["scenario"], "default" if g["robots"] is None
+            else g["robots"], g["variant"], g["runs_with_faults"],
+            _share(g["successes_guide_struck"], g["runs_guide_struck"]),
+            _share(g["successes_no_guide_struck"],
+                   g["runs_no_guide_struck"])))
+    if unknown:
+        out += ["", "%d runs with faults are in neither column: their "
+                "result.json, from a sil_run older than 2026-12-22, does "
+                "not say what the robots struck were doing." % unknown]
+    return out
 
 
 def summarize(root, with_figures=True):

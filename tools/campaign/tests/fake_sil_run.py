@@ -8,7 +8,9 @@ interrupted). Each run writes an object.csv: the object pushed from
 (1, 1) to (3.78, 1) for an even seed, to (2, 1.5) for an odd one. Every
 run appends its seed to $FAKE_LOG. With FAKE_SERVE
 set, --help names --serve and --serve serves runs as sil_run --serve does
-(each a child process, stops passed on), noting each in $FAKE_SERVE_LOG."""
+(each a child process, stops passed on), noting each in $FAKE_SERVE_LOG.
+With FAKE_FAULTS set, robot 0 dies at 50 s, standing as a guide when the
+seed is a multiple of 3, pushing otherwise."""
 import json
 import os
 import signal
@@ -101,6 +103,12 @@ r = {"scenario": args[0], "seed": seed,
                                               "positions": []},
      "wall_time_s": 0.01, "real_time_factor": 1000.0, "robots_final": [],
      "time_limit_s": until, "firmware_preset": preset, "firmware": params}
+if os.environ.get("FAKE_FAULTS"):
+    guide = seed % 3 == 0
+    r["faults"] = [{"kind": "death", "robot": 0, "from_s": 50,
+                    "until_s": None,
+                    "state": "guide/light-and-turn" if guide
+                    else "push/push-object", "guide": guide}]
 # The object from (1, 1): even seeds leave it against the side of a
 # 4 m wide arena, odd ones in the open.
 end = (3.78, 1.0) if seed % 2 == 0 else (2.0, 1.5)

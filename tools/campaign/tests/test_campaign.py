@@ -2,6 +2,7 @@
 whose results follow from the seed: run, resume, a failed run, Ctrl-C,
 another campaign's folder, bad parameters, summary and figures."""
 import csv
+import json
 import os
 import signal
 import subprocess
@@ -117,6 +118,65 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(s1["object_first_moved_s"], "100.0")
         p = self.sil_campaign("status", out)
         self.assertIn("done        12 (4 successes)", p.stdout)
+
+    def test_faults_split_by_a_guide_struck(self):
+        # fake_sil_run.py with FAKE_FAULTS: robot 0 dies standing as a
+        # guide in seeds 3 and 6; odd seeds reach Home. So of the runs
+        # whose guide was struck 1 of 2 reaches Home (3), of the others
+        # 2 of 4 (1, 5).
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-6\n")
+        out = os.path.join(self.d, "out")
+        env = dict(self.env, FAKE_FAULTS="1")
+        p = self.sil_campaign("run", camp, "--out", out, env=env)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        p = self.sil_campaign("summary", out, "--no-figures")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(out, "summary.csv")) as f:
+            row = list(csv.DictReader(f))[0]
+        self.assertEqual((row["runs_with_faults"], row["runs_guide_struck"],
+                          row["successes_guide_struck"],
+                          row["runs_no_guide_struck"],
+                          row["successes_no_guide_struck"]),
+                         ("6", "2", "1", "4", "2"))
+        with open(os.path.join(out, "runs.csv")) as f:
+            runs = {r["seed"]: r for r in csv.DictReader(f)}
+        self.assertEqual([runs[s]["faults_on_guides"] for s in "123456"],
+                         ["0", "0", "1", "0", "0", "1"])
+        self.assertEqual(runs["1"]["faults"], "1")
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        self.assertIn("| exp | default | default | 6 | 1 of 2 (50 %) | "
+                      "2 of 4 (50 %) |", md)
+        self.assertNotIn("in neither column", md)
+        # A result.json of an older sil_run says nothing of the robots
+        # struck: that run is in neither column, and the summary says so.
+        path = os.path.join(out, "runs", "exp-rS-default-s6", "result.json")
+        with open(path) as f:
+            res = json.load(f)
+        del res["faults"][0]["guide"], res["faults"][0]["state"]
+        with open(path, "w") as f:
+            json.dump(res, f)
+        self.sil_campaign("summary", out, "--no-figures")
+        with open(os.path.join(out, "runs.csv")) as f:
+            runs = {r["seed"]: r for r in csv.DictReader(f)}
+        self.assertEqual(runs["6"]["faults_on_guides"], "")
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        self.assertIn("| exp | default | default | 6 | 1 of 1 (100 %) | "
+                      "2 of 4 (50 %) |", md)
+        self.assertIn("1 runs with faults are in neither column", md)
+
+    def test_no_faults_no_faults_section(self):
+        camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-2\n")
+        out = os.path.join(self.d, "out")
+        self.assertEqual(self.sil_campaign("run", camp, "--out",
+                                           out).returncode, 0)
+        self.sil_campaign("summary", out, "--no-figures")
+        with open(os.path.join(out, "summary.md")) as f:
+            self.assertNotIn("Runs with faults", f.read())
+        with open(os.path.join(out, "summary.csv")) as f:
+            self.assertEqual(list(csv.DictReader(f))[0]["runs_with_faults"],
+                             "0")
 
     def test_failed_run_is_recorded_with_its_log(self):
         camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-3\n")
