@@ -146,7 +146,7 @@ def group_stats(key, members):
         "runs_with_faults": sum(1 for r in done if r.get("faults")),
         "runs_guide_struck": len(struck),
         "successes_guide_struck": sum(1 for r in struck if r["success"]),
-        "runs_no_guide_struck": sum(1 for r in spared),
+        "runs_no_guide_struck": len(spared),
         "successes_no_guide_struck": sum(1 for r in spared
                                          if r["success"]),
         "times": times, "phases": phases}
@@ -260,7 +260,12 @@ def markdown(doc, table, rows, figures):
 
 
 def _share(k, n):
-    return "–" if not n else "%d of %d (%.0f %%)" % (k, n, 100.0 * k / n)
+    """k of n, the rate and its Wilson 95 % interval."""
+    if not n:
+        return "–"
+    lo, hi = stats.wilson(k, n)
+    return "%d of %d, %.0f %% (%.0f–%.0f %%)" % (k, n, 100.0 * k / n,
+                                                 100 * lo, 100 * hi)
 
 
 def _faults_section(table):
@@ -272,7 +277,8 @@ def _faults_section(table):
         return []
     out = ["", "## Runs with faults", "",
            "Split by whether a fault struck a robot standing as a guide "
-           "(result.json's `faults[].guide`, as the fault began).", "",
+           "(result.json's `faults[].guide`, as the fault began); each "
+           "share with its Wilson 95 % interval.", "",
            "| scenario | robots | variant | runs with faults | a guide "
            "struck: reached Home | no guide struck: reached Home |",
            "|---|---:|---|---:|---|---|"]

@@ -145,8 +145,8 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(runs["1"]["faults"], "1")
         with open(os.path.join(out, "summary.md")) as f:
             md = f.read()
-        self.assertIn("| exp | default | default | 6 | 1 of 2 (50 %) | "
-                      "2 of 4 (50 %) |", md)
+        self.assertIn("| exp | default | default | 6 | 1 of 2, 50 % (9–91 %) "
+                      "| 2 of 4, 50 % (15–85 %) |", md)
         self.assertNotIn("in neither column", md)
         # A result.json of an older sil_run says nothing of the robots
         # struck: that run is in neither column, and the summary says so.
@@ -162,8 +162,8 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(runs["6"]["faults_on_guides"], "")
         with open(os.path.join(out, "summary.md")) as f:
             md = f.read()
-        self.assertIn("| exp | default | default | 6 | 1 of 1 (100 %) | "
-                      "2 of 4 (50 %) |", md)
+        self.assertIn("| exp | default | default | 6 | 1 of 1, 100 % "
+                      "(21–100 %) | 2 of 4, 50 % (15–85 %) |", md)
         self.assertIn("1 runs with faults are in neither column", md)
 
     def test_no_faults_no_faults_section(self):
