@@ -346,6 +346,37 @@ static void steer_and_turn(void **state)
 	assert_int_equal(cmd.right_pwm, 0);
 }
 
+/* motion.h: a flank touches when its 43- or 77-degree IR reads an
+ * activation of 0.8 or more; 0.79 on both is clear of it. The front and
+ * back sensors are no flank. */
+static void a_flank_touches_at_0_8(void **state)
+{
+	static const int flank[2][2] = {
+		{ HAL_IR_LEFT_45, HAL_IR_LEFT_90 },
+		{ HAL_IR_RIGHT_45, HAL_IR_RIGHT_90 },
+	};
+	int side, k, i;
+
+	(void)state;
+	for (side = 0; side < 2; side++) {
+		for (k = 0; k < 2; k++) {
+			memset(&pc, 0, sizeof(pc));
+			pc.ir[flank[side][k]] = 0.8f;
+			assert_true(motion_side_touching(&pc, side ? -1 : 1));
+			assert_false(motion_side_touching(&pc, side ? 1 : -1));
+			pc.ir[flank[side][k]] = 0.79f;
+			assert_false(motion_side_touching(&pc, side ? -1 : 1));
+		}
+	}
+	memset(&pc, 0, sizeof(pc));
+	for (i = 0; i < HAL_IR_COUNT; i++)
+		pc.ir[i] = 1.0f;
+	pc.ir[HAL_IR_LEFT_45] = pc.ir[HAL_IR_LEFT_90] = 0.0f;
+	pc.ir[HAL_IR_RIGHT_45] = pc.ir[HAL_IR_RIGHT_90] = 0.0f;
+	assert_false(motion_side_touching(&pc, 1));
+	assert_false(motion_side_touching(&pc, -1));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -363,6 +394,7 @@ int main(void)
 		cmocka_unit_test_setup(wall_follow_lost_edge, setup),
 		cmocka_unit_test_setup(corridor_correction_limits, setup),
 		cmocka_unit_test_setup(steer_and_turn, setup),
+		cmocka_unit_test_setup(a_flank_touches_at_0_8, setup),
 	};
 
 	return cmocka_run_group_tests_name("motion", tests, NULL, NULL);
