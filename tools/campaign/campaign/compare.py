@@ -103,6 +103,32 @@ def compare(root_a, root_b, variant_a=None, variant_b=None, families=False,
     return rows, name_a, name_b
 
 
+def _struck_guide(result):
+    """Whether a fault struck a robot standing as a guide in this run;
+    None when the run had no faults, or its result.json (older than
+    2026-12-22) does not say."""
+    faults = result.get("faults") or []
+    if not faults or not all("guide" in f for f in faults):
+        return None
+    return any(f["guide"] is True for f in faults)
+
+
+def fault_rows(rows):
+    """The pairs of all rows, split by whether a fault struck a standing
+    guide in A's run (a dead guide stays orange where it stopped: the
+    fault that costs the most, docs/experiments.md): a row for each
+    split that has pairs, none when no pair had faults."""
+    split = {True: [], False: []}
+    for a, b in rows[-1]["pairs_list"]:
+        struck = _struck_guide(a)
+        if struck is not None:
+            split[struck].append((a, b))
+    return [_row(label, "", split[flag])
+            for flag, label in ((True, "a guide struck in A's run"),
+                                (False, "no guide struck in A's run"))
+            if split[flag]]
+
+
 def _clock(seconds):
     if seconds != seconds:  # nan
         return "–"
@@ -124,8 +150,22 @@ def markdown(rows, root_a, name_a, root_b, name_b):
         "median of B's time less A's over the pairs both brought Home, "
         "with how many there were and, from 6 pairs, that median's "
         "distribution-free 95 % interval.", "",
-        "| scenario | robots | pairs | A | B | only B | only A | p | "
-        "median A | median B | B − A (pairs) |",
+    ] + _table(rows)
+    faults = fault_rows(rows)
+    if faults:
+        lines += ["", "## Runs with faults", "",
+                  "The same pairs, split by whether a fault struck a robot "
+                  "standing as a guide in A's run (result.json's "
+                  "`faults[].guide`; B's run of a seed has the same "
+                  "faults, but its robots may have been doing other "
+                  "things).", ""] + _table(faults, "runs")
+    return "\n".join(lines) + "\n"
+
+
+def _table(rows, first="scenario"):
+    lines = [
+        "| %s | robots | pairs | A | B | only B | only A | p | "
+        "median A | median B | B − A (pairs) |" % first,
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lo, hi = r["diff_ci_s"]
@@ -137,4 +177,4 @@ def markdown(rows, root_a, name_a, root_b, name_b):
                r["a_only"], r["p"], _clock(r["a_median_s"]),
                _clock(r["b_median_s"]), _clock(r["diff_median_s"]),
                r["both"], ci))
-    return "\n".join(lines) + "\n"
+    return lines

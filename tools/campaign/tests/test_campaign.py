@@ -166,6 +166,29 @@ class CampaignTest(unittest.TestCase):
                       "(21–100 %) | 2 of 4, 50 % (15–85 %) |", md)
         self.assertIn("1 runs with faults are in neither column", md)
 
+    def test_compare_splits_runs_with_faults(self):
+        # fake_sil_run.py with FAKE_FAULTS: a standing guide dies in
+        # seeds 3 and 6, and the odd seeds reach Home at 100 s a seed.
+        camp = self.campaign("""\
+            scenarios: [exp.yaml]
+            seeds: 1-6
+            variants:
+              - {name: x}
+              - {name: y, firmware: {guide_spacing_m: 5}}
+            """)
+        out = os.path.join(self.d, "out")
+        env = dict(self.env, FAKE_FAULTS="1")
+        self.assertEqual(self.sil_campaign("run", camp, "--out", out,
+                                           env=env).returncode, 0)
+        p = self.sil_campaign("compare", out, out, "--variant-a", "x",
+                              "--variant-b", "y")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("## Runs with faults", p.stdout)
+        self.assertIn("| a guide struck in A's run |  | 2 | 1 | 1 | 0 | 0 "
+                      "| 1 | 5:00 | 5:00 | 0:00 (1) |", p.stdout)
+        self.assertIn("| no guide struck in A's run |  | 4 | 2 | 2 | 0 | 0 "
+                      "| 1 | 5:00 | 5:00 | 0:00 (2) |", p.stdout)
+
     def test_no_faults_no_faults_section(self):
         camp = self.campaign("scenarios: [exp.yaml]\nseeds: 1-2\n")
         out = os.path.join(self.d, "out")
@@ -174,6 +197,9 @@ class CampaignTest(unittest.TestCase):
         self.sil_campaign("summary", out, "--no-figures")
         with open(os.path.join(out, "summary.md")) as f:
             self.assertNotIn("Runs with faults", f.read())
+        p = self.sil_campaign("compare", out, out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertNotIn("Runs with faults", p.stdout)
         with open(os.path.join(out, "summary.csv")) as f:
             self.assertEqual(list(csv.DictReader(f))[0]["runs_with_faults"],
                              "0")
