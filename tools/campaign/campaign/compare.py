@@ -103,16 +103,6 @@ def compare(root_a, root_b, variant_a=None, variant_b=None, families=False,
     return rows, name_a, name_b
 
 
-def _struck_guide(result):
-    """Whether a fault struck a robot standing as a guide in this run;
-    None when the run had no faults, or its result.json (older than
-    2026-12-22) does not say."""
-    faults = result.get("faults") or []
-    if not faults or not all("guide" in f for f in faults):
-        return None
-    return any(f["guide"] is True for f in faults)
-
-
 def fault_rows(rows):
     """The pairs of all rows, split by whether a fault struck a standing
     guide in A's run (a dead guide stays orange where it stopped: the
@@ -120,9 +110,9 @@ def fault_rows(rows):
     split that has pairs, none when no pair had faults."""
     split = {True: [], False: []}
     for a, b in rows[-1]["pairs_list"]:
-        struck = _struck_guide(a)
-        if struck is not None:
-            split[struck].append((a, b))
+        struck = runs_mod.faults_on_guides(a)
+        if a.get("faults") and struck is not None:
+            split[struck > 0].append((a, b))
     return [_row(label, "", split[flag])
             for flag, label in ((True, "a guide struck in A's run"),
                                 (False, "no guide struck in A's run"))

@@ -116,6 +116,16 @@ def read_result(root, run):
     return r
 
 
+def faults_on_guides(result):
+    """How many of a result's faults struck a robot standing as a guide
+    (result.json's faults[].guide, written by sil_run since 2026-12-22);
+    None when a fault does not say (an older sil_run's result)."""
+    faults = result.get("faults") or []
+    if not all("guide" in f for f in faults):
+        return None
+    return sum(1 for f in faults if f["guide"] is True)
+
+
 def read_status(root, run):
     try:
         with open(os.path.join(run_dir(root, run), "status.json"),

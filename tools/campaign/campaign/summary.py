@@ -88,15 +88,10 @@ def collect(root):
 
 
 def _faults_of(result):
-    """How many faults the run had, and how many struck a robot standing
-    as a guide (result.json's faults[].guide, written by sil_run since
-    2026-12-22; None for older results, which do not say)."""
-    faults = result.get("faults") or []
-    known = all("guide" in f for f in faults)
-    return {"faults": len(faults),
-            "faults_on_guides": sum(1 for f in faults
-                                    if f.get("guide") is True)
-            if known else None}
+    """How many faults the run had, and how many struck a standing guide
+    (None: its result.json does not say)."""
+    return {"faults": len(result.get("faults") or []),
+            "faults_on_guides": runs_mod.faults_on_guides(result)}
 
 
 def group_key(row):

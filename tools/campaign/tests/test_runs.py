@@ -69,5 +69,18 @@ class CompleteTest(unittest.TestCase):
         self.assertEqual(self.state(), "missing")
 
 
+
+class FaultsOnGuidesTest(unittest.TestCase):
+    def test_counts_the_faults_that_struck_a_standing_guide(self):
+        death = {"kind": "death", "robot": 1, "from_s": 5, "until_s": None}
+        self.assertEqual(runs.faults_on_guides(result()), 0)
+        self.assertEqual(runs.faults_on_guides(result(faults=[
+            dict(death, state="guide/light-and-turn", guide=True),
+            dict(death, state="push/push-object", guide=False),
+            dict(death, state=None, guide=None)])), 1)
+        # An older sil_run's result does not say: None, not 0.
+        self.assertIsNone(runs.faults_on_guides(result(faults=[death])))
+
+
 if __name__ == "__main__":
     unittest.main()
