@@ -1,8 +1,9 @@
 # docs/experiments.md, the ablation table's exp1 columns: one robot alone
-# (where the Push Mode changes matter most), seeds 1-10.
+# (where the Push Mode changes matter most), seeds 1-50.
+#   ./sil_campaign ablation results/ablation-exp1
 scenarios: ../scenarios/exp1.yaml
 robots: [1]
-seeds: 1-10
+seeds: 1-50
 variants:
   - {name: default}
   - {name: no-lead, firmware: {lead_s: 0}}

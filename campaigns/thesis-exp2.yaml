@@ -1,6 +1,6 @@
-# docs/experiments.md, the thesis preset on experiment 2: 10 seeds per row.
+# docs/experiments.md, the thesis preset on experiment 2: 50 seeds per row, as ours.
 scenarios: [../scenarios/exp2.yaml]
 robots: [6, 8]
-seeds: 1-10
+seeds: 1-50
 variants:
   - {name: thesis, preset: thesis}

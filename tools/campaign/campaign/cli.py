@@ -1,11 +1,13 @@
-"""sil_campaign's verbs: run, summary, compare, status (docs/campaigns.md)."""
+"""sil_campaign's verbs: run, summary, compare, ablation, status
+(docs/campaigns.md)."""
 
 import argparse
 import os
 import shutil
 import sys
 
-from . import compare, figures, local, runs as runs_mod, slurm, spec, summary
+from . import ablation, compare, figures, local, runs as runs_mod, slurm, spec, \
+    summary
 
 EXIT_OK, EXIT_FAILED_RUNS, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -136,6 +138,28 @@ def parser():
     c.add_argument("--figure", metavar="FILE.png", help="also draw each "
                    "pair of runs as a point, A's time to Home against "
                    "B's, one panel per scenario x robots (docs/campaigns.md)")
+    ab = sub.add_parser(
+        "ablation", help="every variant against a baseline, run by run",
+        description="Pair each variant's finished runs in DIR (and the "
+        "--with folders) with the baseline variant's by scenario, robot "
+        "count and seed, and print (as Markdown) one row per variant: both "
+        "sides' successes over the pairs with Wilson 95 % intervals, the "
+        "pairs only one side brought Home, the exact sign test's p-value "
+        "on those, both sides' median times and the median of the paired "
+        "time differences (with its 95 % interval).")
+    ab.add_argument("dir", metavar="DIR")
+    ab.add_argument("--baseline", metavar="NAME", default="default",
+                    help="the variant the others are set against (default: "
+                    "default)")
+    ab.add_argument("--with", metavar="DIR", action="append", default=[],
+                    dest="with_dirs", help="more finished runs in another "
+                    "folder (more variants, or seeds run apart); "
+                    "repeatable")
+    ab.add_argument("--out", metavar="FILE", help="also write the table "
+                    "to FILE")
+    ab.add_argument("--figure", metavar="FILE.png", help="also draw each "
+                    "variant's success rate and paired time difference "
+                    "against the baseline's (docs/campaigns.md)")
     st = sub.add_parser(
         "status", help="how many runs are done, running, failed",
         description="Count the runs of DIR by state: done (successes), "
@@ -224,6 +248,16 @@ def cmd_summary(a):
     return EXIT_FAILED_RUNS if failed else EXIT_OK
 
 
+def _write_text(path, text):
+    try:
+        with open(path, "w") as f:
+            f.write(text)
+    except OSError as e:
+        sys.stderr.write("sil_campaign: %s: %s\n" % (path, e.strerror))
+        return False
+    return True
+
+
 def _side_label(dirs, variant):
     """'a + b (variant)': the folders' last names, for a figure's title."""
     return "%s (%s)" % (" + ".join(os.path.basename(os.path.normpath(d))
@@ -242,19 +276,37 @@ def cmd_compare(a):
     text = compare.markdown(rows, " + ".join([a.dir_a] + a.with_a), name_a,
                             " + ".join([a.dir_b] + a.with_b), name_b)
     sys.stdout.write(text)
-    if a.out:
-        try:
-            with open(a.out, "w") as f:
-                f.write(text)
-        except OSError as e:
-            sys.stderr.write("sil_campaign: %s: %s\n" % (a.out,
-                                                          e.strerror))
-            return EXIT_USAGE
+    if a.out and not _write_text(a.out, text):
+        return EXIT_USAGE
     if a.figure:
         try:
             figures.compare_figure(
                 rows, _side_label([a.dir_a] + a.with_a, name_a),
                 _side_label([a.dir_b] + a.with_b, name_b), a.figure)
+        except OSError as e:
+            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
+                                                          e.strerror))
+            return EXIT_USAGE
+    return EXIT_OK
+
+
+def cmd_ablation(a):
+    roots = [a.dir] + a.with_dirs
+    try:
+        rows = ablation.ablation(roots, a.baseline)
+    except (ValueError, OSError) as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    text = ablation.markdown(rows, roots, a.baseline)
+    sys.stdout.write(text)
+    if a.out and not _write_text(a.out, text):
+        return EXIT_USAGE
+    if a.figure:
+        try:
+            figures.ablation_figure(
+                rows, a.baseline, "%s: each variant against %s, run by run"
+                % (" + ".join(os.path.basename(os.path.normpath(d))
+                              for d in roots), a.baseline), a.figure)
         except OSError as e:
             sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
                                                           e.strerror))
@@ -306,4 +358,6 @@ def main(argv=None):
         return cmd_status(a)
     if a.verb == "compare":
         return cmd_compare(a)
+    if a.verb == "ablation":
+        return cmd_ablation(a)
     return EXIT_USAGE

@@ -288,3 +288,56 @@ def compare_figure(rows, label_a, label_b, path):
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def ablation_figure(rows, baseline, title, path):
+    """Write ablation's figure to path (PNG): one line per variant, top to
+    bottom in campaign order. Left, its success rate over the pairs with
+    its Wilson 95 % interval, against the baseline's rate over the same
+    pairs (a grey tick on each line); right, the median of its time to
+    Home less the baseline's over the pairs both brought Home, with that
+    median's 95 % interval (none below 6 pairs). A variant whose split
+    of won and lost pairs has p < 0.05 is drawn red (worse) or green
+    (better)."""
+    rows = [r for r in rows if r["pairs"]]
+    height = 1.6 + 0.35 * len(rows)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, height),
+                                      sharey=True)
+    fig.suptitle(title, fontsize=9)
+    ys = list(range(len(rows)))[::-1]
+    for y, r in zip(ys, rows):
+        colour = COLOURS[0]
+        if r["p"] < 0.05:
+            colour = "#2ca02c" if r["b_only"] > r["a_only"] else "#d62728"
+        rate = 100.0 * r["b"] / r["pairs"]
+        lo, hi = (100.0 * v for v in r["b_ci"])
+        left.plot([lo, hi], [y, y], color=colour, linewidth=2)
+        left.plot([rate], [y], "o", color=colour, markersize=5)
+        left.plot([100.0 * r["a"] / r["pairs"]], [y], "|", color="grey",
+                  markersize=12, markeredgewidth=2)
+        left.text(101, y, " %d/%d, won %d, lost %d, p %.2g"
+                  % (r["b"], r["pairs"], r["b_only"], r["a_only"], r["p"]),
+                  va="center", fontsize=7)
+        d = r["diff_median_s"]
+        if d == d:
+            dlo, dhi = r["diff_ci_s"]
+            if dlo == dlo:
+                right.plot([dlo / 60.0, dhi / 60.0], [y, y], color=colour,
+                           linewidth=2)
+            right.plot([d / 60.0], [y], "o", color=colour, markersize=5)
+    left.set_yticks(ys)
+    left.set_yticklabels([r["variant"] for r in rows], fontsize=8)
+    left.set_xlim(0, 140)
+    left.set_xticks([0, 20, 40, 60, 80, 100])
+    left.set_xlabel("reached Home (%%), 95 %% interval; grey: %s on the "
+                    "same seeds" % baseline, fontsize=8)
+    left.grid(axis="x", alpha=0.3)
+    right.axvline(0.0, color="grey", linewidth=0.8)
+    right.margins(x=0.08)
+    right.set_xlabel("time to Home less %s's (min), median over the pairs "
+                     "both brought Home, 95 %% interval" % baseline,
+                     fontsize=8)
+    right.grid(axis="x", alpha=0.3)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

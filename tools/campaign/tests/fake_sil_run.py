@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A stand-in for sil_run in sil_campaign's tests: --print-params prints
 a small parameter set; a run writes a result.json whose success and time
-follow from the seed (success when the seed is odd, at 100 * seed s).
+follow from the seed (success when the seed is odd, at 100 * seed s, or
+at 100 * seed * 440 / cruise_pwm s with another cruise_pwm).
 FAKE_FAIL_SEED makes that seed exit 3 without results; FAKE_HANG_SEED
 makes that seed wait for SIGINT (then exit 130, results marked
 interrupted). Each run writes an object.csv: the object pushed from
@@ -93,12 +94,13 @@ if str(seed) == os.environ.get("FAKE_FAIL_SEED"):
     sys.stderr.write("fake: the camera failed\n")
     sys.exit(3)
 until = float(opt("--until", "3600"))
-success = seed % 2 == 1 and 100 * seed <= until and not interrupted
+home_s = 100.0 * seed * 440 / params["cruise_pwm"]
+success = seed % 2 == 1 and home_s <= until and not interrupted
 r = {"scenario": args[0], "seed": seed,
      "robots": int(opt("--robots", "6")), "success": success,
      "interrupted": interrupted,
-     "sim_time_s": 100.0 * seed if success else until,
-     "time_to_home_s": 100.0 * seed if success else None,
+     "sim_time_s": home_s if success else until,
+     "time_to_home_s": home_s if success else None,
      "guide_phase_s": 10.0 * seed, "guides": {"count": seed % 3,
                                               "positions": []},
      "wall_time_s": 0.01, "real_time_factor": 1000.0, "robots_final": [],

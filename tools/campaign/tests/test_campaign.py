@@ -419,8 +419,87 @@ class CampaignTest(unittest.TestCase):
                       "0:00 (4) |", p.stdout)
         self.assertNotIn("maze-s301", p.stdout)
 
+    def test_ablation_sets_each_variant_against_the_baseline(self):
+        # The fake brings odd seeds Home at 100 * seed * 440 / cruise_pwm
+        # s within `until` (400 s): the default seeds 1 and 3 (at 100 and
+        # 300 s), fast (880) seeds 1, 3 and 5 (at 50, 150 and 250 s),
+        # slow (220) seed 1 alone (at 200 s).
+        camp = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2]
+            seeds: 1-6
+            until: 400
+            variants:
+              - {name: fast, firmware: {cruise_pwm: 880}}
+              - {name: default}
+              - {name: slow, firmware: {cruise_pwm: 220}}
+            """)
+        out = os.path.join(self.d, "abl")
+        self.assertEqual(self.sil_campaign("run", camp, "--out",
+                                           out).returncode, 0)
+        table = os.path.join(self.d, "abl.md")
+        figure = os.path.join(self.d, "abl.png")
+        p = self.sil_campaign("ablation", out, "--out", table, "--figure",
+                              figure)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(figure, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with open(table) as f:
+            self.assertEqual(f.read(), p.stdout)
+        rows = [line for line in p.stdout.splitlines()
+                if line.startswith("| fast") or line.startswith("| slow")]
+        # In the campaign's order, the baseline left out. fast wins seed
+        # 5 and is 50 and 150 s sooner on seeds 1 and 3: median -1:40;
+        # slow loses seed 3 and is 100 s later on seed 1.
+        self.assertEqual(len(rows), 2)
+        self.assertTrue(rows[0].startswith("| fast | 6 | 2/6, 33 % ("),
+                        rows[0])
+        self.assertIn("| 3/6, 50 % (", rows[0])
+        self.assertTrue(rows[0].endswith(
+            "| 1 | 0 | 1 | 3:20 | 2:30 | −1:40 (2) |"), rows[0])
+        self.assertTrue(rows[1].startswith("| slow | 6 | 2/6, 33 % ("),
+                        rows[1])
+        self.assertIn("| 1/6, 17 % (", rows[1])
+        self.assertTrue(rows[1].endswith(
+            "| 0 | 1 | 1 | 3:20 | 3:20 | 1:40 (1) |"), rows[1])
+        # Another baseline: default and slow against fast.
+        p = self.sil_campaign("ablation", out, "--baseline", "fast")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("| default | 6 | 3/6, 50 % (", p.stdout)
+        self.assertIn("| 0 | 1 | 1 | 2:30 | 3:20 | 1:40 (2) |", p.stdout)
+        # A baseline that is not there names those that are.
+        p = self.sil_campaign("ablation", out, "--baseline", "nope")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("holds no variant 'nope' (it holds fast, default, "
+                      "slow)", p.stderr)
+        # A variant run in another folder joins; the same runs twice are
+        # an error.
+        more = self.campaign("""\
+            scenarios: [exp.yaml]
+            robots: [2]
+            seeds: 1-6
+            until: 400
+            variants:
+              - {name: faster, firmware: {cruise_pwm: 1760}}
+            """)
+        out_more = os.path.join(self.d, "more")
+        self.assertEqual(self.sil_campaign("run", more, "--out",
+                                           out_more).returncode, 0)
+        p = self.sil_campaign("ablation", out, "--with", out_more)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # faster: 25 * seed s, all odd seeds Home: won seed 5.
+        self.assertIn("| faster | 6 | 2/6, 33 % (", p.stdout)
+        p = self.sil_campaign("ablation", out, "--with", out)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("is in both", p.stderr)
+        # A folder of one variant has nothing to set against it.
+        p = self.sil_campaign("ablation", out_more, "--baseline", "faster")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("holds only the variant 'faster'", p.stderr)
+
     def test_help_everywhere(self):
-        for verb in ([], ["run"], ["summary"], ["compare"], ["status"]):
+        for verb in ([], ["run"], ["summary"], ["compare"],
+                     ["ablation"], ["status"]):
             p = subprocess.run([SIL_CAMPAIGN] + verb + ["--help"],
                                capture_output=True, text=True)
             self.assertEqual(p.returncode, 0)
