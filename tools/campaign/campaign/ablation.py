@@ -5,6 +5,7 @@ robot counts and seeds: the ablation table of docs/experiments.md."""
 from . import compare
 from . import runs as runs_mod
 from . import stats
+from .timefmt import clock
 
 
 class AblationError(ValueError):
@@ -73,8 +74,8 @@ def ablation(roots, baseline="default"):
     rows = []
     for name in others:
         keys = [k for k in runs[name] if k in base]
-        row = compare._row(name, "", [(base[k], runs[name][k])
-                                      for k in keys])
+        row = compare.pair_stats(name, "", [(base[k], runs[name][k])
+                                            for k in keys])
         row["variant"] = name
         row["a_ci"] = stats.wilson(row["a"], row["pairs"])
         row["b_ci"] = stats.wilson(row["b"], row["pairs"])
@@ -94,7 +95,6 @@ def _rate(k, n, ci):
 
 
 def markdown(rows, roots, baseline):
-    clock = compare._clock
     lines = [
         "# Ablation: %s against %s" % (" + ".join(roots), baseline), "",
         "Each variant's runs paired with %s's by scenario, robots and "

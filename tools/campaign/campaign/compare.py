@@ -5,6 +5,7 @@ import re
 
 from . import runs as runs_mod
 from . import stats
+from .timefmt import clock
 
 # sil_mapgen names a map <family>-s<seed> (docs/mapgen.md).
 MAP_SEED_RE = re.compile(r"-s\d+$")
@@ -42,8 +43,9 @@ def done_runs(root, variant, side):
     return out, variant
 
 
-def _row(name, robots, pairs):
-    """The statistics of a list of (result_a, result_b) pairs."""
+def pair_stats(name, robots, pairs):
+    """The statistics of a list of (result_a, result_b) pairs, as a row
+    of compare's table named name (a scenario) and robots."""
     a_ok = [a for a, _ in pairs if a["success"]]
     b_ok = [b for _, b in pairs if b["success"]]
     wins = sum(1 for a, b in pairs if b["success"] and not a["success"])
@@ -97,9 +99,9 @@ def compare(root_a, root_b, variant_a=None, variant_b=None, families=False,
     for k in keys:
         name = MAP_SEED_RE.sub("", k[0]) if families else k[0]
         groups.setdefault((name, k[1]), []).append((a[k], b[k]))
-    rows = [_row(s, r, p) for (s, r), p in groups.items()]
+    rows = [pair_stats(s, r, p) for (s, r), p in groups.items()]
     if len(rows) > 1:
-        rows.append(_row("all", "", [(a[k], b[k]) for k in keys]))
+        rows.append(pair_stats("all", "", [(a[k], b[k]) for k in keys]))
     return rows, name_a, name_b
 
 
@@ -113,20 +115,10 @@ def fault_rows(rows):
         struck = runs_mod.faults_on_guides(a)
         if a.get("faults") and struck is not None:
             split[struck > 0].append((a, b))
-    return [_row(label, "", split[flag])
+    return [pair_stats(label, "", split[flag])
             for flag, label in ((True, "a guide struck in A's run"),
                                 (False, "no guide struck in A's run"))
             if split[flag]]
-
-
-def _clock(seconds):
-    if seconds != seconds:  # nan
-        return "–"
-    sign = "−" if seconds < 0 else ""
-    s = int(round(abs(seconds)))
-    h, m = divmod(s, 3600)
-    m, s = divmod(m, 60)
-    return sign + ("%d:%02d:%02d" % (h, m, s) if h else "%d:%02d" % (m, s))
 
 
 def markdown(rows, root_a, name_a, root_b, name_b):
@@ -159,12 +151,12 @@ def _table(rows, first="scenario"):
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lo, hi = r["diff_ci_s"]
-        ci = "" if lo != lo else "; %s to %s" % (_clock(lo), _clock(hi))
+        ci = "" if lo != lo else "; %s to %s" % (clock(lo), clock(hi))
         lines.append(
             "| %s | %s | %d | %d | %d | %d | %d | %.3g | %s | %s | %s (%d%s) |"
             % ("**all**" if r["scenario"] == "all" else r["scenario"],
                r["robots"], r["pairs"], r["a"], r["b"], r["b_only"],
-               r["a_only"], r["p"], _clock(r["a_median_s"]),
-               _clock(r["b_median_s"]), _clock(r["diff_median_s"]),
+               r["a_only"], r["p"], clock(r["a_median_s"]),
+               clock(r["b_median_s"]), clock(r["diff_median_s"]),
                r["both"], ci))
     return lines

@@ -9,6 +9,7 @@ import os
 from . import outcome
 from . import runs as runs_mod
 from . import stats
+from .timefmt import clock
 
 RUN_COLUMNS = ["run", "scenario", "scenario_path", "robots", "variant",
                "seed", "until", "state", "exit_code", "log", "success",
@@ -162,6 +163,11 @@ def _num(v, fmt="%.1f"):
         else fmt % v
 
 
+def _span(lo, hi):
+    return "–" if lo is None or math.isnan(lo) else "%s–%s" % (clock(lo),
+                                                              clock(hi))
+
+
 def markdown(doc, table, rows, figures):
     out = ["# Campaign summary", "",
            "Campaign file: `%s`; %d runs planned." % (
@@ -174,9 +180,8 @@ def markdown(doc, table, rows, figures):
            "(simulated time the last guide took its place) over the runs "
            "with guides.", "",
            "| scenario | robots | variant | runs | successes | success "
-           "rate (95 % CI) | median time to Home (s) | median's 95 % CI "
-           "(s) | Q1–Q3 (s) | best (s) | median guide phase (s) | median "
-           "guides |",
+           "rate (95 % CI) | median time to Home | median's 95 % CI "
+           "| Q1–Q3 | best | median guide phase | median guides |",
            "|---|---:|---|---:|---:|---|---:|---|---|---:|---:|---:|"]
     for g in table:
         rate = "–" if not g["done"] else "%.0f %% (%.0f–%.0f %%)" % (
@@ -189,14 +194,12 @@ def markdown(doc, table, rows, figures):
                    "| %s |"
                    % (g["scenario"], "default" if g["robots"] is None
                       else g["robots"], g["variant"], runs_cell,
-                      g["successes"], rate, _num(g["time_median_s"]),
-                      "–" if math.isnan(g["time_median_ci_lo_s"]) else
-                      "%.1f–%.1f" % (g["time_median_ci_lo_s"],
-                                     g["time_median_ci_hi_s"]),
-                      "–" if math.isnan(g["time_q1_s"]) else
-                      "%.1f–%.1f" % (g["time_q1_s"], g["time_q3_s"]),
-                      _num(g["time_best_s"]),
-                      _num(g["guide_phase_median_s"]),
+                      g["successes"], rate, clock(g["time_median_s"]),
+                      _span(g["time_median_ci_lo_s"],
+                            g["time_median_ci_hi_s"]),
+                      _span(g["time_q1_s"], g["time_q3_s"]),
+                      clock(g["time_best_s"]),
+                      clock(g["guide_phase_median_s"]),
                       _num(g["guides_median"], "%g")))
     failed = [r for r in rows if r["state"] == "failed"]
     missing = [r for r in rows if r["state"] not in ("done", "failed")]

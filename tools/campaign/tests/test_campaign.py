@@ -102,7 +102,7 @@ class CampaignTest(unittest.TestCase):
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
         with open(os.path.join(out, "summary.md")) as f:
             md = f.read()
-        self.assertIn("| exp | 2 | ours | 3 | 1 | 33 % (6–79 %) | 100.0 |",
+        self.assertIn("| exp | 2 | ours | 3 | 1 | 33 % (6–79 %) | 1:40 |",
                       md)
         # Seed 2 never reaches Home: its replay is one click away.
         self.assertIn("- [`exp-r2-ours-s2`](runs/exp-r2-ours-s2/replay.html)"

@@ -1,9 +1,9 @@
-"""Wilson intervals, quartiles, the median's interval and the sign test
-against values worked out by hand."""
+"""Wilson intervals, quartiles, the median's interval, the sign test and
+times as m:ss, against values worked out by hand."""
 import math
 import unittest
 
-from campaign import compare, stats
+from campaign import compare, stats, timefmt
 
 
 class StatsTest(unittest.TestCase):
@@ -54,12 +54,12 @@ class StatsTest(unittest.TestCase):
         pairs = [({"success": True, "time_to_home_s": 100.0 * i},
                   {"success": True, "time_to_home_s": 100.0 * i + 10 * i})
                  for i in range(1, 8)]
-        row = compare._row("exp", 8, pairs)
+        row = compare.pair_stats("exp", 8, pairs)
         self.assertEqual(row["diff_ci_s"], (10.0, 70.0))
         text = compare.markdown([row], "a", "x", "b", "y")
         self.assertIn("| 0:40 (7; 0:10 to 1:10) |", text)
         # Five pairs: no interval, only the count.
-        row = compare._row("exp", 8, pairs[:5])
+        row = compare.pair_stats("exp", 8, pairs[:5])
         self.assertIn("| 0:30 (5) |",
                       compare.markdown([row], "a", "x", "b", "y"))
 
@@ -67,6 +67,14 @@ class StatsTest(unittest.TestCase):
         self.assertEqual(stats.quartiles([4, 1, 3, 2]), (1.75, 2.5, 3.25))
         self.assertEqual(stats.quartiles([7]), (7.0, 7.0, 7.0))
         self.assertTrue(all(math.isnan(v) for v in stats.quartiles([])))
+
+    def test_clock(self):
+        self.assertEqual(timefmt.clock(100.0), "1:40")
+        self.assertEqual(timefmt.clock(59.6), "1:00")  # to the second
+        self.assertEqual(timefmt.clock(3867.0), "1:04:27")
+        self.assertEqual(timefmt.clock(-90.0), "−1:30")
+        self.assertEqual(timefmt.clock(float("nan")), "–")
+        self.assertEqual(timefmt.clock(None), "–")
 
 
 if __name__ == "__main__":
