@@ -111,14 +111,11 @@ def markdown(rows, roots, baseline):
         % (baseline, baseline, baseline),
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lo, hi = r["diff_ci_s"]
-        ci = "" if lo != lo else "; %s to %s" % (clock(lo), clock(hi))
         lines.append(
-            "| %s | %d | %s | %s | %d | %d | %.3g | %s | %s | %s (%d%s) |"
+            "| %s | %d | %s | %s | %d | %d | %.3g | %s | %s | %s |"
             % (r["variant"], r["pairs"], _rate(r["a"], r["pairs"],
                                                r["a_ci"]),
                _rate(r["b"], r["pairs"], r["b_ci"]), r["b_only"],
                r["a_only"], r["p"], clock(r["a_median_s"]),
-               clock(r["b_median_s"]), clock(r["diff_median_s"]),
-               r["both"], ci))
+               clock(r["b_median_s"]), compare.diff_cell(r)))
     return "\n".join(lines) + "\n"

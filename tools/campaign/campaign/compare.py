@@ -150,13 +150,19 @@ def _table(rows, first="scenario"):
         "median A | median B | B − A (pairs) |" % first,
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lo, hi = r["diff_ci_s"]
-        ci = "" if lo != lo else "; %s to %s" % (clock(lo), clock(hi))
         lines.append(
-            "| %s | %s | %d | %d | %d | %d | %d | %.3g | %s | %s | %s (%d%s) |"
+            "| %s | %s | %d | %d | %d | %d | %d | %.3g | %s | %s | %s |"
             % ("**all**" if r["scenario"] == "all" else r["scenario"],
                r["robots"], r["pairs"], r["a"], r["b"], r["b_only"],
                r["a_only"], r["p"], clock(r["a_median_s"]),
-               clock(r["b_median_s"]), clock(r["diff_median_s"]),
-               r["both"], ci))
+               clock(r["b_median_s"]), diff_cell(r)))
     return lines
+
+
+def diff_cell(row):
+    """A pair_stats() row's paired time difference as a table cell: the
+    median, then how many pairs and, from 6, its 95 % interval:
+    `8:18 (13; −15:31 to 18:41)`."""
+    lo, hi = row["diff_ci_s"]
+    ci = "" if lo != lo else "; %s to %s" % (clock(lo), clock(hi))
+    return "%s (%d%s)" % (clock(row["diff_median_s"]), row["both"], ci)
