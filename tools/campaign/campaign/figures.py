@@ -296,9 +296,10 @@ def ablation_figure(rows, baseline, title, path):
     its Wilson 95 % interval, against the baseline's rate over the same
     pairs (a grey tick on each line); right, the median of its time to
     Home less the baseline's over the pairs both brought Home, with that
-    median's 95 % interval (none below 6 pairs). A variant whose split
-    of won and lost pairs has p < 0.05 is drawn red (worse) or green
-    (better)."""
+    median's 95 % interval (none below 6 pairs). Left, a variant whose
+    split of won and lost pairs has p < 0.05 is drawn red (worse) or
+    green (better); right, one whose interval leaves out 0 is red
+    (slower) or green (sooner)."""
     rows = [r for r in rows if r["pairs"]]
     height = 1.6 + 0.35 * len(rows)
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, height),
@@ -315,27 +316,30 @@ def ablation_figure(rows, baseline, title, path):
         left.plot([rate], [y], "o", color=colour, markersize=5)
         left.plot([100.0 * r["a"] / r["pairs"]], [y], "|", color="grey",
                   markersize=12, markeredgewidth=2)
-        left.text(101, y, " %d/%d, won %d, lost %d, p %.2g"
+        left.text(104, y, "%d/%d, won %d, lost %d, p %.2g"
                   % (r["b"], r["pairs"], r["b_only"], r["a_only"], r["p"]),
                   va="center", fontsize=7)
         d = r["diff_median_s"]
         if d == d:
             dlo, dhi = r["diff_ci_s"]
+            colour = COLOURS[0]
             if dlo == dlo:
+                if dlo > 0 or dhi < 0:
+                    colour = "#d62728" if dlo > 0 else "#2ca02c"
                 right.plot([dlo / 60.0, dhi / 60.0], [y, y], color=colour,
                            linewidth=2)
             right.plot([d / 60.0], [y], "o", color=colour, markersize=5)
     left.set_yticks(ys)
     left.set_yticklabels([r["variant"] for r in rows], fontsize=8)
-    left.set_xlim(0, 140)
+    left.set_xlim(0, 160)
     left.set_xticks([0, 20, 40, 60, 80, 100])
-    left.set_xlabel("reached Home (%%), 95 %% interval; grey: %s on the "
+    left.set_xlabel("reached Home (%%), 95 %% interval;\ngrey: %s on the "
                     "same seeds" % baseline, fontsize=8)
     left.grid(axis="x", alpha=0.3)
     right.axvline(0.0, color="grey", linewidth=0.8)
     right.margins(x=0.08)
-    right.set_xlabel("time to Home less %s's (min), median over the pairs "
-                     "both brought Home, 95 %% interval" % baseline,
+    right.set_xlabel("time to Home less %s's (min): median over the pairs "
+                     "both brought Home,\n95 %% interval" % baseline,
                      fontsize=8)
     right.grid(axis="x", alpha=0.3)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
