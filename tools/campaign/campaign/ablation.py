@@ -56,9 +56,10 @@ def ablation(roots, baseline="default"):
     """One row per variant other than the baseline, in campaign order:
     compare's statistics of its runs paired with the baseline's (the
     baseline as A, the variant as B), with both sides' Wilson 95 %
-    intervals over the pairs. Raises AblationError when the baseline is
-    missing, there is no other variant, or a variant pairs with nothing
-    (its row then says so instead: pairs 0)."""
+    intervals over the pairs. A variant none of whose runs has a
+    finished baseline run of the same seed gets a row of 0 pairs.
+    Raises AblationError when the baseline is missing, there is no other
+    variant, or no variant has a pair at all."""
     runs, order = gather(roots)
     if baseline not in runs:
         raise AblationError("%s holds no variant '%s' (it holds %s): name "
