@@ -138,16 +138,21 @@ struct fw_params {
 	uint8_t rest_crowd_robots; /* this many robots in front of the object
 				     make an approach crowded */
 	float rest_near_frac;      /* ... judged once the object is this wide */
-	float trail_repair_s;      /* a pusher at the object that has seen no
+	uint8_t rest_ahead_robots; /* a robot ahead not yet touched makes a
+				     pusher rest only with this many robots
+				     before the object; 0 or 1 = always */
+	uint8_t rest_stand;   /* 1: a resting pusher stands where it backed off
+			      to instead of walking away */
+	float trail_repair_s; /* a pusher at the object that has seen no
 				     goal for trail_repair_s..2x goes back to
 				     Guide Mode; 0 = never */
-	float guide_wait_max_s;    /* a guide that has not seen the object
+	float guide_wait_max_s;     /* a guide that has not seen the object
 				     this long explores again; 0 = never */
-	float abandon_wait_s;      /* a would-be guide with a robot in its
+	float abandon_wait_s;       /* a would-be guide with a robot in its
 				     line of sight stops and waits this long
 				     for it to pass before abandoning; 0 =
 				     abandon at once (thesis) */
-	uint8_t abandon_max;       /* after this many abandons in a row a
+	uint8_t abandon_max;        /* after this many abandons in a row a
 				     would-be guide stands anyway; 0 = always
 				     abandon (thesis) */
 	float check_unsure_robot_m; /* a check turn that saw no goal but a

@@ -105,6 +105,8 @@ struct fw_params fw_params_default(void)
 	p.rest_s = 30.0f;
 	p.rest_crowd_robots = 3;
 	p.rest_near_frac = 0.5f;
+	p.rest_ahead_robots = 0;
+	p.rest_stand = 0;
 	p.trail_repair_s = 0.0f;
 	p.guide_wait_max_s = 0.0f;
 	p.abandon_max = 0;

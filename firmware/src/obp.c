@@ -278,7 +278,9 @@ static uint8_t push_event(const void *c, const struct fsm_io *io)
 	if (object_lost(ctx, io))
 		return OBP_EV_OBJECT_LOST;
 	/* Pushing a robot, not the object: step back, rest. */
-	if (resting_on(io->p) && pc->robot_ahead)
+	if (resting_on(io->p) && pc->robot_ahead &&
+	    (pc->front_contact ||
+	     pc->robots_before_object >= io->p->rest_ahead_robots))
 		return OBP_EV_CROWDED;
 	/* After a check from farther off, driving back takes as long. */
 	if (pc->object.visible && !pc->front_contact &&
@@ -401,6 +403,10 @@ static void rest_act(void *c, const struct fsm_io *io)
 
 	if (in_state(ctx, io) < (double)io->p->move_around_backoff_s) {
 		motion_reverse(io->p->cruise_pwm, io->cmd);
+		return;
+	}
+	if (io->p->rest_stand) {
+		motion_stop(io->cmd);
 		return;
 	}
 	motion_random_walk(&ctx->walk, io->rng, io->p, io->pc, io->cmd);

@@ -88,6 +88,8 @@ const struct fw_param_desc fw_param_table[] = {
 	SECONDS(rest_s, 0),
 	ROW(rest_crowd_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
 	SHARE(rest_near_frac, 0),
+	ROW(rest_ahead_robots, FW_PARAM_UINT8, 0, 255, 0, " robots"),
+	SWITCH(rest_stand),
 	SECONDS(trail_repair_s, 0),
 	SECONDS(guide_wait_max_s, 0),
 	ROW(abandon_max, FW_PARAM_UINT8, 0, 255, 0, ""),

@@ -469,6 +469,60 @@ static void pushing_a_robot_rests(void **state)
 	expect(OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST);
 }
 
+/* With rest_ahead_robots (2), one robot right ahead but not yet touched
+ * (seen on the way back to the object after a check) is no reason to
+ * rest; a second in front of the object makes that side a crowd (row
+ * 13). */
+static void robot_ahead_untouched_rests_only_in_a_crowd(void **state)
+{
+	(void)state;
+	r.fw.params.rest_ahead_robots = 2;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.25f);
+	rig_step(&r, 0.05);
+	stays(OBP_PUSH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.35f, 0.128f, 0.25f);
+	rig_step(&r, 0.05);
+	expect(OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+}
+
+/* ... and one robot ahead that the front IR touches is pushed: rest. */
+static void robot_ahead_touched_rests_whatever_the_crowd(void **state)
+{
+	(void)state;
+	r.fw.params.rest_ahead_robots = 2;
+	rig_put_obp(&r, OBP_PUSH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.25f);
+	rig_touch_front(&r);
+	rig_step(&r, 0.05);
+	expect(OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+}
+
+/* With rest_stand, a resting pusher backs off out of the crowd and then
+ * stands there, wheels still, until its rest is over. */
+static void rest_stand_backs_off_then_stands(void **state)
+{
+	double backoff_s;
+
+	(void)state;
+	r.fw.params.rest_stand = 1;
+	backoff_s = (double)r.fw.params.move_around_backoff_s;
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	see_object_near();
+	see_robot_before_object(0.15f);
+	see_robot_before_object(-0.15f);
+	rig_at(&r, 10.0);
+	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 10.0 + backoff_s + 1.0);
+	stays(OBP_REST);
+	assert_int_equal(r.hal.left_pwm, 0);
+	assert_int_equal(r.hal.right_pwm, 0);
+}
+
 /* obp_table row 14: a rest lasts a time drawn in rest_s..2 rest_s
  * (30..60 s): it backs off first, then walks; at the drawn time not yet
  * over, a tick later it searches for the object again. */
@@ -918,7 +972,13 @@ int main(void)
 				       setup_on),
 		cmocka_unit_test_setup(no_rest_far_off_or_when_off, setup_on),
 		cmocka_unit_test_setup(pushing_a_robot_rests, setup_on),
+		cmocka_unit_test_setup(
+			robot_ahead_untouched_rests_only_in_a_crowd, setup_on),
+		cmocka_unit_test_setup(
+			robot_ahead_touched_rests_whatever_the_crowd, setup_on),
 		cmocka_unit_test_setup(rest_ends_in_search, setup_on),
+		cmocka_unit_test_setup(rest_stand_backs_off_then_stands,
+				       setup_on),
 		cmocka_unit_test_setup(
 			check_with_no_goal_for_long_loses_the_trail, setup_on),
 		cmocka_unit_test_setup(push_mode_starts_with_the_goal_just_seen,

@@ -80,6 +80,8 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(rest_s, 30.0f);
 	EQ(rest_crowd_robots, 3);
 	EQ(rest_near_frac, 0.5f);
+	EQ(rest_ahead_robots, 0);
+	EQ(rest_stand, 0);
 	EQ(trail_repair_s, 0.0f);
 	EQ(push_unseen_s, 0.0f);
 	EQ(push_goal_gain, 0.0f);
