@@ -469,17 +469,23 @@ static void pushing_a_robot_rests(void **state)
 	expect(OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST);
 }
 
-/* With rest_ahead_robots (2), one robot right ahead but not yet touched
- * (seen on the way back to the object after a check) is no reason to
- * rest; a second in front of the object makes that side a crowd (row
- * 13). */
-static void robot_ahead_untouched_rests_only_in_a_crowd(void **state)
+/* Pushing with rest_ahead_robots (2): the object 0.3 m off, not
+ * touched, and one robot right ahead, nearer than it. */
+static void push_with_a_robot_ahead(void)
 {
-	(void)state;
 	r.fw.params.rest_ahead_robots = 2;
 	rig_put_obp(&r, OBP_PUSH_OBJECT);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.25f);
+}
+
+/* One robot right ahead but not yet touched (seen on the way back to
+ * the object after a check) is no reason to rest; a second in front of
+ * the object makes that side a crowd (row 13). */
+static void robot_ahead_untouched_rests_only_in_a_crowd(void **state)
+{
+	(void)state;
+	push_with_a_robot_ahead();
 	rig_step(&r, 0.05);
 	stays(OBP_PUSH_OBJECT);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.35f, 0.128f, 0.25f);
@@ -491,13 +497,22 @@ static void robot_ahead_untouched_rests_only_in_a_crowd(void **state)
 static void robot_ahead_touched_rests_whatever_the_crowd(void **state)
 {
 	(void)state;
-	r.fw.params.rest_ahead_robots = 2;
-	rig_put_obp(&r, OBP_PUSH_OBJECT);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 0.3f);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 0.25f);
+	push_with_a_robot_ahead();
 	rig_touch_front(&r);
 	rig_step(&r, 0.05);
 	expect(OBP_PUSH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+}
+
+/* At 10 s, near the object with two robots in front of it: rest (row
+ * 12). */
+static void rest_at_ten_from_a_crowded_approach(void)
+{
+	rig_put_obp(&r, OBP_APPROACH_OBJECT);
+	see_object_near();
+	see_robot_before_object(0.15f);
+	see_robot_before_object(-0.15f);
+	rig_at(&r, 10.0);
+	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
 }
 
 /* With rest_stand, a resting pusher backs off out of the crowd and then
@@ -509,12 +524,7 @@ static void rest_stand_backs_off_then_stands(void **state)
 	(void)state;
 	r.fw.params.rest_stand = 1;
 	backoff_s = (double)r.fw.params.move_around_backoff_s;
-	rig_put_obp(&r, OBP_APPROACH_OBJECT);
-	see_object_near();
-	see_robot_before_object(0.15f);
-	see_robot_before_object(-0.15f);
-	rig_at(&r, 10.0);
-	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+	rest_at_ten_from_a_crowded_approach();
 	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
 	fake_hal_clear_blobs(&r.hal);
 	rig_at(&r, 10.0 + backoff_s + 1.0);
@@ -531,12 +541,7 @@ static void rest_ends_in_search(void **state)
 	double limit;
 
 	(void)state;
-	rig_put_obp(&r, OBP_APPROACH_OBJECT);
-	see_object_near();
-	see_robot_before_object(0.15f);
-	see_robot_before_object(-0.15f);
-	rig_at(&r, 10.0);
-	expect(OBP_APPROACH_OBJECT, OBP_EV_CROWDED, OBP_REST);
+	rest_at_ten_from_a_crowded_approach();
 	limit = r.fw.obp.state_limit_s;
 	assert_true(limit >= 30.0 && limit < 60.0);
 	/* Backing away from the crowd. */
