@@ -112,20 +112,23 @@ struct fw_params {
 	float door_stand_m;           /* ... except in the middle of a passage
 				      this narrow (both 90-degree sonars
 				      nearer): a doorway; 0 = never */
-	float guide_centred_frac;     /* a guide stands only where the corridor
+	float door_backout_s; /* a would-be guide in a doorway's middle backs
+				out facing its goal this long before standing;
+				0 = never */
+	float guide_centred_frac; /* a guide stands only where the corridor
 				      correction is below this share of
 				      corridor_centre_rad */
-	float guide_walk_s;           /* a would-be guide stands only after
+	float guide_walk_s;       /* a would-be guide stands only after
 				      approaching the goal this long, so not
 				      in the corner it turned; 0 = at once */
-	float lead_s;                 /* a guide the object reached walks on
+	float lead_s;             /* a guide the object reached walks on
 				      toward its goal this long, then looks
 				      back; joins once that goal is within
 				      join_near_m; 0 = joins at once */
-	uint8_t lead_max;             /* ... at most this many times, then
+	uint8_t lead_max;         /* ... at most this many times, then
 				      joins where the object reaches it;
 				      0 = no limit */
-	float guide_stall_s;          /* a guide that sees the object within
+	float guide_stall_s;      /* a guide that sees the object within
 				      guide_stall_m come no nearer (by a
 				      tenth) this long joins the pushers;
 				      0 = waits for it */

@@ -20,6 +20,7 @@ enum guide_state {
 	GUIDE_LIGHT_AND_TURN,
 	GUIDE_FOLLOW_OBJECT, /* "Follow object & wait" */
 	GUIDE_LEAD_OBJECT,   /* ours: walk on toward its goal, still a guide */
+	GUIDE_BACK_OUT,      /* ours: back out of a doorway facing the goal */
 	GUIDE_DONE,          /* handed over to Push Mode */
 	GUIDE_STATE_COUNT
 };
@@ -37,11 +38,12 @@ enum guide_event {
 	GUIDE_EV_OBJECT_ARRIVED,
 	GUIDE_EV_LEAD, /* ... arrived, and lead_s, lead_max say lead it on */
 	GUIDE_EV_OBJECT_STALLED, /* near, in view, no nearer for guide_stall_s */
+	GUIDE_EV_DOORWAY, /* in a doorway's middle, walking to the goal */
 	GUIDE_EV_TIMEOUT,
 	GUIDE_EVENT_COUNT
 };
 
-#define GUIDE_TRANSITION_COUNT 22
+#define GUIDE_TRANSITION_COUNT 25
 
 extern const struct fsm_table guide_table;
 

@@ -27,6 +27,7 @@ struct percept {
 	double now_s;
 	float ir[HAL_IR_COUNT]; /* 0..1 activation above params.ir_floor */
 	uint8_t front_contact;  /* a front IR at or above params.ir_contact */
+	uint8_t back_contact;   /* a back IR at or above params.ir_contact */
 	float sonar_front_m;    /* < 0: no echo */
 	float sonar_left_m;     /* the 90-degree sensors, < 0: no echo */
 	float sonar_right_m;

@@ -90,6 +90,7 @@ struct fw_params fw_params_default(void)
 	p.guide_centred_frac = 0.33f;
 	p.guide_wall_clearance_m = 0.6f;
 	p.door_stand_m = 0.0f;
+	p.door_backout_s = 0.0f;
 	p.guide_walk_s = 0.0f;
 	p.lead_s = 8.0f;
 	p.lead_max = 1;

@@ -16,6 +16,12 @@
 /* A doorway's middle: the two side echoes within this of each other. */
 #define DOOR_CENTRED_M 0.15f
 
+/* Backing out (door_backout_s): a doorway is where both 90-degree sonars
+ * echo nearer than this (about a 1.2 m opening), and one this near the
+ * goal is the goal's own. */
+#define DOOR_SIDE_M 0.55f
+#define DOOR_GOAL_MIN_M 1.0f
+
 /* A sought guide is passed this far to one side, so that the explorer
  * walks on past it rather than into it and away (ours). */
 #define TRAIL_PASS_OFFSET_M 0.35f
@@ -38,6 +44,7 @@ static const char *const guide_event_names[] = {
 	[GUIDE_EV_OBJECT_ARRIVED] = "object-arrived",
 	[GUIDE_EV_LEAD] = "lead",
 	[GUIDE_EV_OBJECT_STALLED] = "object-stalled",
+	[GUIDE_EV_DOORWAY] = "doorway",
 	[GUIDE_EV_TIMEOUT] = "timeout",
 };
 
@@ -67,6 +74,9 @@ static const struct fsm_transition guide_transitions[] = {
 	{ GUIDE_LEAD_OBJECT, GUIDE_EV_NO_GOAL, GUIDE_DONE },
 	{ GUIDE_LEAD_OBJECT, GUIDE_EV_TIMEOUT, GUIDE_LIGHT_AND_TURN },
 	{ GUIDE_FOLLOW_OBJECT, GUIDE_EV_OBJECT_STALLED, GUIDE_DONE },
+	{ GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT },
+	{ GUIDE_BACK_OUT, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN },
+	{ GUIDE_BACK_OUT, GUIDE_EV_GOAL_LOST, GUIDE_EXPLORE_FOR_GOAL },
 };
 /* clang-format on */
 
@@ -319,6 +329,17 @@ static int placed(const struct fw_params *p, const struct percept *pc)
 	return goal_within_spacing(p, pc);
 }
 
+/* Walking to a goal still farther off, in the middle of a doorway (both
+ * 90-degree sonars near and alike). */
+static int in_door_middle(const struct percept *pc)
+{
+	float l = pc->sonar_left_m, r = pc->sonar_right_m;
+
+	return pc->goal.visible && pc->goal.distance_m > DOOR_GOAL_MIN_M &&
+	       l >= 0.0f && r >= 0.0f && l < DOOR_SIDE_M && r < DOOR_SIDE_M &&
+	       fabsf(l - r) <= DOOR_CENTRED_M;
+}
+
 /* Another robot stands between this one and the goal in view. */
 static int los_blocked(const struct percept *pc)
 {
@@ -344,6 +365,10 @@ static uint8_t approach_goal_event(const void *c, const struct fsm_io *io)
 	if (io->p->join_when_goal_near && io->p->join_near_m > 0.0f &&
 	    trail_reaches_here(io->p, pc))
 		return GUIDE_EV_GOAL_NEAR;
+	/* Through a doorway the line to the goal may graze a jamb; the line
+	 * through the doorway's middle does not. Back out along it. */
+	if (io->p->door_backout_s > 0.0f && in_door_middle(pc))
+		return GUIDE_EV_DOORWAY;
 	/* An explorer that follows a wall back sees the goal first from the
 	 * turn's outer corner; standing there draws the object into it. */
 	if (in_state(ctx, io) < (double)io->p->guide_walk_s)
@@ -374,6 +399,34 @@ static void approach_goal_act(void *c, const struct fsm_io *io)
 		return;
 	}
 	walk_to_goal(io);
+}
+
+/* ---- Back Out: ours (door_backout_s > 0) ---------------------------- */
+/* From a doorway's middle, reverse for door_backout_s facing the goal, so
+ * the guide stands on the line from the goal through the doorway's
+ * middle, on the side it came from: pushed toward it, the object lines up
+ * with the doorway. Something behind ends it early. */
+static uint8_t back_out_event(const void *c, const struct fsm_io *io)
+{
+	const struct guide_ctx *ctx = c;
+
+	if (io->pc->now_s - ctx->goal_seen_s > (double)io->p->target_lost_s)
+		return GUIDE_EV_GOAL_LOST;
+	return in_state(ctx, io) >= (double)io->p->door_backout_s ||
+			       io->pc->back_contact ?
+		       GUIDE_EV_PLACED :
+		       FSM_NO_EVENT;
+}
+
+static void back_out_act(void *c, const struct fsm_io *io)
+{
+	(void)c;
+	if (!io->pc->goal.visible) {
+		motion_stop(io->cmd);
+		return;
+	}
+	motion_steer(io->p, io->pc, io->pc->goal.bearing_rad,
+		     (int16_t)-io->p->cruise_pwm, 0, io->cmd);
 }
 
 /* ---- Light Color & Turn, Follow Object & Wait: standing as a guide -- */
@@ -525,6 +578,11 @@ static const struct fsm_state guide_states[] = {
 		.name = "guide/lead-object",
 		.pick_event = lead_event,
 		.act = lead_act,
+	},
+	[GUIDE_BACK_OUT] = {
+		.name = "guide/back-out",
+		.pick_event = back_out_event,
+		.act = back_out_act,
 	},
 	[GUIDE_DONE] = {
 		.name = "guide/done",

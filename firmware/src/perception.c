@@ -218,6 +218,9 @@ void percept_update(struct percept *pc, const struct fw_params *p,
 		pc->ir[i] = ir_activation(p, ir[i]);
 	pc->front_contact = ir[HAL_IR_FRONT_LEFT] >= p->ir_contact ||
 			    ir[HAL_IR_FRONT_RIGHT] >= p->ir_contact;
+	pc->back_contact = ir[HAL_IR_BACK_LEFT] >= p->ir_contact ||
+			   ir[HAL_IR_BACK] >= p->ir_contact ||
+			   ir[HAL_IR_BACK_RIGHT] >= p->ir_contact;
 	pc->sonar_front_m = sonar_m(sonar_cm[HAL_SONAR_FRONT]);
 	pc->sonar_left_m = sonar_m(sonar_cm[HAL_SONAR_LEFT_90]);
 	pc->sonar_right_m = sonar_m(sonar_cm[HAL_SONAR_RIGHT_90]);

@@ -79,6 +79,7 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(corridor_sonar_max_m, 0),
 	METRES(guide_wall_clearance_m, 0),
 	METRES(door_stand_m, 0),
+	SECONDS(door_backout_s, 0),
 	ROW(guide_centred_frac, FW_PARAM_FLOAT, 0, 100, 0, ""),
 	SECONDS(guide_walk_s, 0),
 	SECONDS(lead_s, 0),

@@ -433,6 +433,89 @@ static void a_guide_stands_in_a_doorway(void **state)
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
+/* In a doorway's middle on the way to Home 3 m off: both 90-degree
+ * sonars at 44 cm, within 0.15 m of each other. */
+static void walk_to_home_through_a_doorway(void)
+{
+	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
+	see_home_at(3.0f);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
+}
+
+/* door_backout_s (8 s here): in a doorway's middle, walking to its goal,
+ * a would-be guide backs out (row 22), reversing on both wheels; beside a
+ * door post (30 and 58 cm) it walks on, and off (0) it never backs out. */
+static void a_guide_backs_out_of_a_doorway(void **state)
+{
+	(void)state;
+	walk_to_home_through_a_doorway();
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL); /* off by default */
+	r.fw.params.door_backout_s = 8.0f;
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 58;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
+}
+
+/* Backing out, it keeps facing the goal: with Home to its left the right
+ * wheel reverses slower, turning it left. After 8 s it stands (row 23);
+ * just before, not yet. */
+static void backing_out_faces_the_goal_then_stands(void **state)
+{
+	double t0;
+
+	(void)state;
+	r.fw.params.door_backout_s = 8.0f;
+	walk_to_home_through_a_doorway();
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	t0 = r.hal.time_s;
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.3f, 0.5f, 3.0f);
+	rig_step(&r, 0.05);
+	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
+	assert_true(r.hal.right_pwm > r.hal.left_pwm);
+	rig_at(&r, t0 + 7.95);
+	stays(GUIDE_BACK_OUT);
+	rig_at(&r, t0 + 8.0);
+	expect(GUIDE_BACK_OUT, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
+/* Something behind (a back IR at contact) ends the backing out at once
+ * (row 23); a goal out of view for target_lost_s (2 s) ends it in a
+ * search for one (row 24). */
+static void backing_out_stops_at_contact_or_without_the_goal(void **state)
+{
+	double t0;
+
+	(void)state;
+	r.fw.params.door_backout_s = 8.0f;
+	walk_to_home_through_a_doorway();
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	r.hal.ir[HAL_IR_BACK] = 3900;
+	rig_step(&r, 0.05);
+	expect(GUIDE_BACK_OUT, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+
+	r.hal.ir[HAL_IR_BACK] = 0;
+	walk_to_home_through_a_doorway();
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	t0 = r.hal.time_s;
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, t0 + 2.0);
+	stays(GUIDE_BACK_OUT);
+	rig_at(&r, t0 + 2.05);
+	expect(GUIDE_BACK_OUT, GUIDE_EV_GOAL_LOST, GUIDE_EXPLORE_FOR_GOAL);
+}
+
 /* guide_walk_s (4 s here): a robot that sees the goal within its spacing
  * from where it entered the approach does not stand for 4 s; at 4 s it
  * does (row 11). Off (0), it stands on the first tick. */
@@ -1068,6 +1151,12 @@ int main(void)
 		cmocka_unit_test_setup(explore_for_goal_near_is_join_near_m,
 				       setup),
 		cmocka_unit_test_setup(a_guide_stands_in_a_doorway, setup),
+		cmocka_unit_test_setup(a_guide_backs_out_of_a_doorway, setup),
+		cmocka_unit_test_setup(backing_out_faces_the_goal_then_stands,
+				       setup),
+		cmocka_unit_test_setup(
+			backing_out_stops_at_contact_or_without_the_goal,
+			setup),
 		cmocka_unit_test_setup(
 			approach_goal_joins_when_it_reaches_a_guide, setup),
 		cmocka_unit_test_setup(a_guide_leads_the_object_on, setup),

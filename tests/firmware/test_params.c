@@ -68,6 +68,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(join_when_goal_near, 1);
 	EQ(join_near_m, 1.5f);
 	EQ(door_stand_m, 0.0f);
+	EQ(door_backout_s, 0.0f);
 	EQ(guide_walk_s, 0.0f);
 	EQ(lead_s, 8.0f);
 	EQ(lead_max, 1);

@@ -288,6 +288,26 @@ static void front_contact_edges(void **state)
 	assert_false(pc.front_contact);
 }
 
+/* Back contact: any of the three back IRs at or above ir_contact (2000);
+ * the front ones are not the back. */
+static void back_contact_edges(void **state)
+{
+	uint16_t ir[HAL_IR_COUNT] = { 7, 7, 7, 4000, 4000, 7, 7, 7, 1999 };
+	int back[] = { HAL_IR_BACK_LEFT, HAL_IR_BACK, HAL_IR_BACK_RIGHT };
+	unsigned i;
+
+	(void)state;
+	percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+	assert_false(pc.back_contact);
+	for (i = 0; i < sizeof(back) / sizeof(back[0]); i++) {
+		ir[HAL_IR_BACK] = 7;
+		ir[back[i]] = 2000;
+		percept_update(&pc, &p, ir, no_echo, NULL, 0.0);
+		assert_true(pc.back_contact);
+		ir[back[i]] = 7;
+	}
+}
+
 /* The object is reached at object_reached_frac (0.8) of the view: 8 of
  * 10 pixels is, 7 is not. */
 static void object_reached_edge(void **state)
@@ -477,6 +497,7 @@ int main(void)
 			a_robot_as_far_as_the_object_is_not_before_it, setup),
 		cmocka_unit_test_setup(ir_activation_scale, setup),
 		cmocka_unit_test_setup(front_contact_edges, setup),
+		cmocka_unit_test_setup(back_contact_edges, setup),
 		cmocka_unit_test_setup(object_reached_edge, setup),
 		cmocka_unit_test_setup(home_counts_whole, setup),
 		cmocka_unit_test_setup(guide_is_the_first_widest, setup),
