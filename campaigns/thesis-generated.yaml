@@ -1,7 +1,7 @@
 # docs/experiments.md, maps nobody tuned for, with the thesis's own
 # controller (the thesis preset): the 30 generated maps of
 # campaigns/generated.yaml (campaigns/make-maps.sh first), 8 and 16
-# robots, seed 1.
+# robots, seeds 1-5.
 #   campaigns/make-maps.sh && ./sil_campaign run campaigns/thesis-generated.yaml --out results/thesis-generated
 scenarios:
   - maps/corridor-s301.yaml
@@ -35,6 +35,6 @@ scenarios:
   - maps/home-obstacles-s305.yaml
   - maps/home-obstacles-s306.yaml
 robots: [8, 16]
-seeds: 1-1
+seeds: 1-5
 variants:
   - {name: thesis, preset: thesis}
