@@ -445,7 +445,8 @@ static void walk_to_home_through_a_doorway(void)
 
 /* door_backout_s (8 s here): in a doorway's middle, walking to its goal,
  * a would-be guide backs out (row 22), reversing on both wheels; beside a
- * door post (30 and 58 cm) it walks on, and off (0) it never backs out. */
+ * door post (30 and 58 cm), or with either side at 55 cm, it walks on,
+ * and off (0) it never backs out. */
 static void a_guide_backs_out_of_a_doorway(void **state)
 {
 	(void)state;
@@ -455,6 +456,15 @@ static void a_guide_backs_out_of_a_doorway(void **state)
 	r.fw.params.door_backout_s = 8.0f;
 	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
 	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 58;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	/* Alike, but one side 0.55 m or more off: wider than a doorway. */
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 50;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 55;
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL);
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 55;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 50;
 	rig_step(&r, 0.05);
 	stays(GUIDE_APPROACH_GOAL);
 	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;

@@ -553,6 +553,30 @@ static void rest_ends_in_search(void **state)
 	expect(OBP_REST, OBP_EV_TIMEOUT, OBP_SEARCH_OBJECT);
 }
 
+/* Switched off (trail_repair_s 0), trail repair draws no random number
+ * at reset, so every run is the controller's without it: the generator
+ * ends where the walk's own reset leaves it. On, it draws one more. */
+static void trail_repair_off_draws_no_random_number(void **state)
+{
+	struct fw_params p = fw_params_default();
+	struct fw_rng with_obp, walk_only;
+	struct obp_ctx ctx;
+	struct walk_ctx walk;
+
+	(void)state;
+	assert_true(p.trail_repair_s == 0.0f);
+	fw_rng_seed(&with_obp, 7);
+	fw_rng_seed(&walk_only, 7);
+	obp_reset(&ctx, &with_obp, &p, 0.0);
+	motion_walk_reset(&walk, &walk_only, &p, 0.0);
+	assert_int_equal(with_obp.state, walk_only.state);
+
+	p.trail_repair_s = 120.0f;
+	fw_rng_seed(&with_obp, 7);
+	obp_reset(&ctx, &with_obp, &p, 0.0);
+	assert_int_not_equal(with_obp.state, walk_only.state);
+}
+
 /* obp_table row 15: a check at the object that ends with no goal seen
  * for the drawn repair time (trail_repair_s..2x, 120..240 s): the trail
  * is lost, hand over to Guide Mode. Exactly at the limit it still
@@ -982,6 +1006,7 @@ int main(void)
 		cmocka_unit_test_setup(
 			robot_ahead_touched_rests_whatever_the_crowd, setup_on),
 		cmocka_unit_test_setup(rest_ends_in_search, setup_on),
+		cmocka_unit_test(trail_repair_off_draws_no_random_number),
 		cmocka_unit_test_setup(rest_stand_backs_off_then_stands,
 				       setup_on),
 		cmocka_unit_test_setup(
