@@ -409,28 +409,12 @@ static void no_guide_stands_by_a_wall(void **state)
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
-/* door_stand_m (0.7 m here): in the middle of a doorway (both 90-degree
- * sonars at 44 cm, within 0.15 m of each other) a guide stands though
- * the walls are nearer than the 0.6 m clearance (row 11); 30 and 58 cm
- * is beside a door post, not in its middle: no; off, never. */
-static void a_guide_stands_in_a_doorway(void **state)
+/* One tick with the 90-degree sonars' echoes at left_cm and right_cm. */
+static void step_with_sides_at(int16_t left_cm, int16_t right_cm)
 {
-	(void)state;
-	rig_put_guide(&r, GUIDE_APPROACH_GOAL);
-	see_home_at(3.0f);
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = left_cm;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = right_cm;
 	rig_step(&r, 0.05);
-	stays(GUIDE_APPROACH_GOAL); /* off by default */
-	r.fw.params.door_stand_m = 0.7f;
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 58;
-	rig_step(&r, 0.05);
-	stays(GUIDE_APPROACH_GOAL);
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
-	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
 /* In a doorway's middle on the way to Home 3 m off: both 90-degree
@@ -443,10 +427,27 @@ static void walk_to_home_through_a_doorway(void)
 	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
 }
 
+/* door_stand_m (0.7 m here): in the middle of a doorway (both 90-degree
+ * sonars at 44 cm, within 0.15 m of each other) a guide stands though
+ * the walls are nearer than the 0.6 m clearance (row 11); 30 and 58 cm
+ * is beside a door post, not in its middle: no; off, never. */
+static void a_guide_stands_in_a_doorway(void **state)
+{
+	(void)state;
+	walk_to_home_through_a_doorway();
+	rig_step(&r, 0.05);
+	stays(GUIDE_APPROACH_GOAL); /* off by default */
+	r.fw.params.door_stand_m = 0.7f;
+	step_with_sides_at(30, 58);
+	stays(GUIDE_APPROACH_GOAL);
+	step_with_sides_at(44, 44);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
 /* door_backout_s (8 s here): in a doorway's middle, walking to its goal,
  * a would-be guide backs out (row 22), reversing on both wheels; beside a
- * door post (30 and 58 cm), or with either side at 55 cm, it walks on,
- * and off (0) it never backs out. */
+ * door post (30 and 58 cm), or with either side at 55 cm (alike, but
+ * wider than a doorway), it walks on, and off (0) it never backs out. */
 static void a_guide_backs_out_of_a_doorway(void **state)
 {
 	(void)state;
@@ -454,24 +455,25 @@ static void a_guide_backs_out_of_a_doorway(void **state)
 	rig_step(&r, 0.05);
 	stays(GUIDE_APPROACH_GOAL); /* off by default */
 	r.fw.params.door_backout_s = 8.0f;
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 30;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 58;
-	rig_step(&r, 0.05);
+	step_with_sides_at(30, 58);
 	stays(GUIDE_APPROACH_GOAL);
-	/* Alike, but one side 0.55 m or more off: wider than a doorway. */
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 50;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 55;
-	rig_step(&r, 0.05);
+	step_with_sides_at(50, 55);
 	stays(GUIDE_APPROACH_GOAL);
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 55;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 50;
-	rig_step(&r, 0.05);
+	step_with_sides_at(55, 50);
 	stays(GUIDE_APPROACH_GOAL);
-	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = 44;
-	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = 44;
-	rig_step(&r, 0.05);
+	step_with_sides_at(44, 44);
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
 	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
+}
+
+/* door_backout_s 8 s: in a doorway's middle on the way Home, it backs
+ * out (row 22). */
+static void start_backing_out(void)
+{
+	r.fw.params.door_backout_s = 8.0f;
+	walk_to_home_through_a_doorway();
+	rig_step(&r, 0.05);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
 }
 
 /* Backing out, it keeps facing the goal: with Home to its left the right
@@ -482,10 +484,7 @@ static void backing_out_faces_the_goal_then_stands(void **state)
 	double t0;
 
 	(void)state;
-	r.fw.params.door_backout_s = 8.0f;
-	walk_to_home_through_a_doorway();
-	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	start_backing_out();
 	t0 = r.hal.time_s;
 	fake_hal_clear_blobs(&r.hal);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_RED, 0.3f, 0.5f, 3.0f);
@@ -506,18 +505,13 @@ static void backing_out_stops_at_contact_or_without_the_goal(void **state)
 	double t0;
 
 	(void)state;
-	r.fw.params.door_backout_s = 8.0f;
-	walk_to_home_through_a_doorway();
-	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	start_backing_out();
 	r.hal.ir[HAL_IR_BACK] = 3900;
 	rig_step(&r, 0.05);
 	expect(GUIDE_BACK_OUT, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 
 	r.hal.ir[HAL_IR_BACK] = 0;
-	walk_to_home_through_a_doorway();
-	rig_step(&r, 0.05);
-	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
+	start_backing_out();
 	t0 = r.hal.time_s;
 	fake_hal_clear_blobs(&r.hal);
 	rig_at(&r, t0 + 2.0);
