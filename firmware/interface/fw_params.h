@@ -112,23 +112,23 @@ struct fw_params {
 	float door_stand_m;           /* ... except in the middle of a passage
 				      this narrow (both 90-degree sonars
 				      nearer): a doorway; 0 = never */
-	float door_backout_s; /* a would-be guide in a doorway's middle backs
-				out facing its goal this long before standing;
-				0 = never */
-	float guide_centred_frac; /* a guide stands only where the corridor
+	float door_backout_s;         /* a would-be guide in a doorway's
+				      middle backs out facing its goal
+				      this long, then stands; 0 = never */
+	float guide_centred_frac;     /* a guide stands only where the corridor
 				      correction is below this share of
 				      corridor_centre_rad */
-	float guide_walk_s;       /* a would-be guide stands only after
+	float guide_walk_s;           /* a would-be guide stands only after
 				      approaching the goal this long, so not
 				      in the corner it turned; 0 = at once */
-	float lead_s;             /* a guide the object reached walks on
+	float lead_s;                 /* a guide the object reached walks on
 				      toward its goal this long, then looks
 				      back; joins once that goal is within
 				      join_near_m; 0 = joins at once */
-	uint8_t lead_max;         /* ... at most this many times, then
+	uint8_t lead_max;             /* ... at most this many times, then
 				      joins where the object reaches it;
 				      0 = no limit */
-	float guide_stall_s;      /* a guide that sees the object within
+	float guide_stall_s;          /* a guide that sees the object within
 				      guide_stall_m come no nearer (by a
 				      tenth) this long joins the pushers;
 				      0 = waits for it */
@@ -141,21 +141,21 @@ struct fw_params {
 	uint8_t rest_crowd_robots; /* this many robots in front of the object
 				     make an approach crowded */
 	float rest_near_frac;      /* ... judged once the object is this wide */
-	uint8_t rest_ahead_robots; /* a robot ahead not yet touched makes a
-				     pusher rest only with this many robots
+	uint8_t rest_ahead_robots; /* a robot ahead, not yet touched, makes
+				     a pusher rest only with this many
 				     before the object; 0 or 1 = always */
-	uint8_t rest_stand;   /* 1: a resting pusher stands where it backed off
-			      to instead of walking away */
-	float trail_repair_s; /* a pusher at the object that has seen no
+	uint8_t rest_stand;        /* 1: a resting pusher stands where it
+				     backed off to instead of walking */
+	float trail_repair_s;      /* a pusher at the object that has seen no
 				     goal for trail_repair_s..2x goes back to
 				     Guide Mode; 0 = never */
-	float guide_wait_max_s;     /* a guide that has not seen the object
+	float guide_wait_max_s;    /* a guide that has not seen the object
 				     this long explores again; 0 = never */
-	float abandon_wait_s;       /* a would-be guide with a robot in its
+	float abandon_wait_s;      /* a would-be guide with a robot in its
 				     line of sight stops and waits this long
 				     for it to pass before abandoning; 0 =
 				     abandon at once (thesis) */
-	uint8_t abandon_max;        /* after this many abandons in a row a
+	uint8_t abandon_max;       /* after this many abandons in a row a
 				     would-be guide stands anyway; 0 = always
 				     abandon (thesis) */
 	float check_unsure_robot_m; /* a check turn that saw no goal but a
