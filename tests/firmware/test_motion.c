@@ -255,6 +255,12 @@ static void wall_follow_error_is_capped(void **state)
 	motion_wall_follow(&walk, &p, &pc, &cmd);
 	assert_int_equal(cmd.left_pwm, 690);
 	assert_int_equal(cmd.right_pwm, 190);
+	/* An echo at 0 m is a wall right there, not a wall gone: away. */
+	sonar[HAL_SONAR_LEFT_90] = 0;
+	sense(0.0);
+	motion_wall_follow(&walk, &p, &pc, &cmd);
+	assert_int_equal(cmd.left_pwm, 690);
+	assert_int_equal(cmd.right_pwm, 190);
 	walk.wall_side = 0;
 	motion_wall_follow(&walk, &p, &pc, &cmd);
 	assert_int_equal(cmd.left_pwm, 690);

@@ -185,6 +185,29 @@ static void robots_before_the_object(void **state)
 	assert_false(pc.robot_ahead);
 }
 
+/* A robot is ahead when its blob covers the image's centre, its edges
+ * included: in an 11 px frame the centre is px 5, so a blob starting or
+ * ending there is ahead, one starting at px 6 is not. */
+static void robot_ahead_includes_the_centre_pixel(void **state)
+{
+	(void)state;
+	p.robot_diameter_m = 0.01f; /* every robot looks nearer */
+	h.frame.width_px = 11;
+	fake_hal_add_blob(&h, HAL_COLOUR_BLUE, 0, 10);
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 6, 8);
+	sense();
+	assert_int_equal(pc.robots_before_object, 1);
+	assert_false(pc.robot_ahead);
+	h.frame.blob_count[HAL_COLOUR_GREEN] = 0;
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 5, 7);
+	sense();
+	assert_true(pc.robot_ahead);
+	h.frame.blob_count[HAL_COLOUR_GREEN] = 0;
+	fake_hal_add_blob(&h, HAL_COLOUR_GREEN, 3, 5);
+	sense();
+	assert_true(pc.robot_ahead);
+}
+
 /* Only the first blob_count blobs of a colour are blobs: a stale green
  * entry past the count, right in front of Home and of the object, is
  * neither a robot in the line of sight nor one before the object. */
@@ -490,6 +513,8 @@ int main(void)
 		cmocka_unit_test_setup(nearest_guide_is_the_widest, setup),
 		cmocka_unit_test_setup(sonar_sides_and_nearest, setup),
 		cmocka_unit_test_setup(robots_before_the_object, setup),
+		cmocka_unit_test_setup(robot_ahead_includes_the_centre_pixel,
+				       setup),
 		cmocka_unit_test_setup(nearest_robot_is_the_widest, setup),
 		cmocka_unit_test_setup(blobs_past_the_count_are_not_seen, setup),
 		cmocka_unit_test_setup(only_the_blobs_held_are_read, setup),
