@@ -46,6 +46,12 @@ struct fw_params {
 				    random walk) */
 	float follow_max_s;      /* wall following ends after this long, then
 				    a random walk; 0 = never */
+	/* Ours: an explorer that has wandered seek_follow_after_s without
+	 * the object (0 = never) follows a wall for seek_follow_s (0 = until
+	 * it sees the object), then wanders again. */
+	float seek_follow_after_s;
+	float seek_follow_s;
+	uint8_t seek_follow_first; /* 1: only before it first saw the object */
 	float trail_seek_m; /* ours: an explorer looking for the object walks
 			       to a guide in view and on past it once
 			       within this; 0 = guides are not sought */

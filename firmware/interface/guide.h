@@ -63,6 +63,15 @@ struct guide_ctx {
 	double object_nearer_s;  /* ... and when */
 	double trail_pass_end_s; /* guides are not sought until then */
 	int8_t trail_side;       /* a sought guide is passed on this side */
+	/* Wandering for the object began (seek_follow_after_s), following a
+	 * wall since, and until when. */
+	double wander_since_s;
+	uint8_t seek_following;
+	double seek_follow_end_s;
+	/* The object was in view since fw_init(), in either mode: kept
+	 * by guide_reset(); Push Mode sees the object, so fw.c sets it
+	 * when a pusher turns explorer. */
+	uint8_t object_ever_seen;
 };
 
 enum guide_outcome {

@@ -79,6 +79,7 @@ static void decide(struct fw *fw, const struct percept *pc)
 				     MODE_EV_SEARCH_GAVE_UP, pc->now_s);
 			guide_reset(&fw->guide, &fw->rng, &fw->params,
 				    pc->now_s);
+			fw->guide.object_ever_seen = 1;
 			break;
 		case OBP_REPAIR_TRAIL:
 			/* At the object already: Guide Mode from its check

@@ -120,6 +120,9 @@ struct fw_params fw_params_default(void)
 	p.push_wall_m = 0.0f;
 	p.seek_follow_share = 0.0f;
 	p.follow_max_s = 0.0f;
+	p.seek_follow_after_s = 0.0f;
+	p.seek_follow_s = 0.0f;
+	p.seek_follow_first = 0;
 	p.push_wall_offset_rad = 0.0f;
 	return p;
 }

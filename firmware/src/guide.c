@@ -140,6 +140,8 @@ static void explore_entry(void *c, const struct fsm_io *io)
 	struct guide_ctx *ctx = c;
 
 	leave_entry(ctx, io);
+	ctx->wander_since_s = io->pc->now_s;
+	ctx->seek_following = 0;
 	/* Drawn only when on, so that off, every run is as before. */
 	if (io->p->seek_follow_share > 0.0f)
 		maybe_follow_wall(ctx, io->rng, io->p, io->pc->now_s,
@@ -207,10 +209,48 @@ static int seek_trail(struct guide_ctx *ctx, const struct fsm_io *io)
 	return 1;
 }
 
+/* Ours (seek_follow_after_s > 0): a random walk finds an object nearby
+ * soon, but in a maze it enters the same dead ends again and again. An
+ * explorer that has wandered seek_follow_after_s without finding the
+ * object follows a wall (either side), which passes every dead end of a
+ * maze once, for seek_follow_s (0: until it sees the object), then
+ * wanders again. After the walk's tick: a turn under way ends first, and
+ * follow_max_s, when set, may have ended the following. */
+static void seek_follow_after_wandering(struct guide_ctx *ctx,
+					const struct fsm_io *io)
+{
+	const struct fw_params *p = io->p;
+	double now_s = io->pc->now_s;
+
+	if (!(p->seek_follow_after_s > 0.0f))
+		return;
+	if (ctx->seek_following) {
+		if (ctx->walk.wall_side == 0 ||
+		    (p->seek_follow_s > 0.0f &&
+		     now_s >= ctx->seek_follow_end_s)) {
+			ctx->walk.wall_side = 0;
+			ctx->seek_following = 0;
+			ctx->wander_since_s = now_s;
+		}
+		return;
+	}
+	/* seek_follow_first: only the swarm's first search, from Home. */
+	if (p->seek_follow_first && ctx->object_ever_seen)
+		return;
+	if (ctx->walk.wall_side == 0 &&
+	    now_s - ctx->wander_since_s >= (double)p->seek_follow_after_s) {
+		ctx->walk.wall_side = fw_rng_sign(io->rng);
+		ctx->follow_end_s = now_s + (double)p->follow_max_s;
+		ctx->seek_follow_end_s = now_s + (double)p->seek_follow_s;
+		ctx->seek_following = 1;
+	}
+}
+
 static void explore_object_act(void *c, const struct fsm_io *io)
 {
 	if (!seek_trail(c, io))
 		explore_act(c, io);
+	seek_follow_after_wandering(c, io);
 }
 
 /* The goal in view is within the spacing a guide keeps from it. */
@@ -623,6 +663,8 @@ void guide_reset(struct guide_ctx *ctx, struct fw_rng *rng,
 	ctx->los_clear_s = now_s;
 	ctx->trail_pass_end_s = now_s;
 	ctx->trail_side = 0;
+	ctx->wander_since_s = now_s;
+	ctx->seek_following = 0;
 	forget_object_distance(ctx, now_s);
 	/* A fresh walk, without the half turn: nothing to leave behind. */
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
@@ -680,6 +722,7 @@ enum guide_outcome guide_step(struct guide_ctx *ctx, struct fw_rng *rng,
 	if (pc->object.visible) {
 		ctx->object_seen_s = pc->now_s;
 		ctx->object_bearing = pc->object.bearing_rad;
+		ctx->object_ever_seen = 1;
 	}
 	if (pc->goal.visible)
 		ctx->goal_seen_s = pc->now_s;

@@ -28,7 +28,7 @@ struct fw_param_desc {
 };
 
 /* Room for a mask over the table (a static check keeps the table within). */
-#define FW_PARAM_MAX 80
+#define FW_PARAM_MAX 96
 
 /* Elements of a weights field: 9 rows of 2. */
 #define FW_PARAM_WEIGHT_COUNT (FW_BRAITENBERG_ROWS * 2)

@@ -649,6 +649,172 @@ static void wall_following_ends_after_follow_max_s(void **state)
 		    (r.hal.left_pwm == 350 && r.hal.right_pwm == -350));
 }
 
+/* Following a wall with none in sight: the arc toward it, at half cruise
+ * and follow_turn_rad (0.6) off, -80 520 toward the left, 520 -80 right. */
+static void arcs_toward_the_wall_followed(void)
+{
+	if (r.fw.guide.walk.wall_side > 0)
+		wheels(-80, 520);
+	else if (r.fw.guide.walk.wall_side < 0)
+		wheels(520, -80);
+	else
+		fail_msg("not following a wall");
+}
+
+/* The explorer has just chosen a wall to follow: a turn of the random
+ * walk under way ends first (walk_turn_max_s 1.5), then it arcs toward
+ * the wall. */
+static void follows_a_wall_from(double t_s)
+{
+	rig_at(&r, t_s);
+	assert_int_not_equal(r.fw.guide.walk.wall_side, 0);
+	rig_at(&r, t_s + 1.6);
+	arcs_toward_the_wall_followed();
+}
+
+/* An explorer for the object from now, following a wall after after_s
+ * of wandering; returns now. */
+static double wandering_explorer(float after_s)
+{
+	double start = r.hal.time_s;
+
+	r.fw.params.seek_follow_after_s = after_s;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	return start;
+}
+
+/* seek_follow_after_s 60: an explorer that has looked for the object 60 s
+ * follows a wall from then on (seek_follow_s 0: until it sees it). The
+ * wait counts from Guide Mode's start (here at 1000 s, as after a pusher
+ * turned explorer), not from the robot's. */
+static void explore_for_object_follows_a_wall_after_wandering(void **state)
+{
+	double start = 1000.0;
+	int side;
+
+	(void)state;
+	r.hal.time_s = start;
+	r.fw.params.seek_follow_after_s = 60.0f;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_at(&r, start + 59.9);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	follows_a_wall_from(start + 60.1);
+	side = r.fw.guide.walk.wall_side;
+	rig_at(&r, start + 5000.0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+	assert_int_equal(r.fw.guide.walk.wall_side, side);
+	arcs_toward_the_wall_followed();
+}
+
+/* With seek_follow_s 20 it follows from 60 s to 80 s, wanders 60 s more
+ * and follows again; follow_max_s (10) ends it sooner, and the wandering
+ * then counts from there. */
+static void seek_following_ends_and_comes_again(void **state)
+{
+	double start;
+
+	(void)state;
+	r.fw.params.seek_follow_s = 20.0f;
+	start = wandering_explorer(60.0f);
+	follows_a_wall_from(start + 60.1);
+	rig_at(&r, start + 79.9);
+	arcs_toward_the_wall_followed();
+	rig_at(&r, start + 80.1);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	rig_at(&r, start + 139.9);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	follows_a_wall_from(start + 140.2);
+
+	r.fw.params.follow_max_s = 10.0f;
+	start = wandering_explorer(60.0f);
+	follows_a_wall_from(start + 60.1);
+	rig_at(&r, start + 70.2);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	rig_at(&r, start + 130.1);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	follows_a_wall_from(start + 130.3);
+}
+
+/* seek_follow_first: only an explorer that has never seen the object
+ * follows a wall after wandering; once it has seen the object (here for
+ * a tick, then lost on the way to it), it wanders as long as it looks. */
+static void seek_following_first_search_only(void **state)
+{
+	double start;
+
+	(void)state;
+	r.fw.params.seek_follow_first = 1;
+	start = wandering_explorer(60.0f);
+	follows_a_wall_from(start + 60.1);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 3.0f);
+	rig_at(&r, start + 70.0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_APPROACH_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, start + 72.05);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_at(&r, start + 5000.0);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+}
+
+/* The wall is the left one or the right one, drawn each time. */
+static void seek_following_draws_either_side(void **state)
+{
+	int i, left = 0, right = 0;
+
+	(void)state;
+	for (i = 0; i < 12; i++) {
+		double start = wandering_explorer(60.0f);
+
+		rig_at(&r, start + 60.1);
+		left += r.fw.guide.walk.wall_side > 0;
+		right += r.fw.guide.walk.wall_side < 0;
+	}
+	assert_int_equal(left + right, 12);
+	assert_true(left > 0 && right > 0);
+}
+
+/* An explorer already following a wall (seek_follow_share 1 drew it on
+ * entry) keeps to it: seek_follow_s does not end what it did not begin. */
+static void seek_following_leaves_a_drawn_follow_alone(void **state)
+{
+	double start;
+
+	(void)state;
+	r.fw.params.seek_follow_share = 1.0f;
+	r.fw.params.seek_follow_s = 20.0f;
+	start = wandering_explorer(60.0f);
+	follows_a_wall_from(start + 0.05);
+	rig_at(&r, start + 60.1);
+	rig_at(&r, start + 90.0);
+	arcs_toward_the_wall_followed();
+}
+
+/* The wandering counts from entering Explore for Object (here, 2 s after
+ * the object, seen at 0.05 s, was lost on the way to it), not from Guide
+ * Mode's start; having seen the object changes nothing while
+ * seek_follow_first is 0; with seek_follow_after_s 0 (the default)
+ * nobody follows a wall. */
+static void seek_following_counts_from_entry(void **state)
+{
+	double start = r.hal.time_s;
+
+	(void)state;
+	r.fw.params.seek_follow_after_s = 60.0f;
+	rig_put_guide(&r, GUIDE_APPROACH_OBJECT);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, 0.0f, 0.45f, 3.0f);
+	rig_at(&r, start + 0.05);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, start + 2.1);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+	rig_at(&r, start + 62.0);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+	follows_a_wall_from(start + 62.3);
+
+	start = wandering_explorer(0.0f);
+	rig_at(&r, start + 5000.0);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+}
+
 /* Approaching the goal: steer at it with avoidance, veering toward the
  * middle of a corridor; with the goal out of view, wait. */
 static void approach_goal_steers_to_the_goal(void **state)
@@ -760,6 +926,16 @@ int main(void)
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_follows_a_wall, setup),
 		cmocka_unit_test_setup(wall_following_ends_after_follow_max_s,
+				       setup),
+		cmocka_unit_test_setup(
+			explore_for_object_follows_a_wall_after_wandering,
+			setup),
+		cmocka_unit_test_setup(seek_following_ends_and_comes_again,
+				       setup),
+		cmocka_unit_test_setup(seek_following_counts_from_entry, setup),
+		cmocka_unit_test_setup(seek_following_draws_either_side, setup),
+		cmocka_unit_test_setup(seek_following_first_search_only, setup),
+		cmocka_unit_test_setup(seek_following_leaves_a_drawn_follow_alone,
 				       setup),
 		cmocka_unit_test_setup(approach_goal_steers_to_the_goal, setup),
 		cmocka_unit_test_setup(light_and_turn_turns_slowly_in_orange,

@@ -5,6 +5,7 @@
  * robot in the line of sight) or the row of docs/firmware.md's guide_table
  * it checks; limits are tried on both sides.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -216,6 +217,38 @@ static void explore_for_goal_near_is_join_near_m(void **state)
 	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f, 1.3f);
 	rig_step(&r, 0.05);
 	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+}
+
+/* The distance the robot estimates for a guide distance_m off, at
+ * bearing 0.2 rad. */
+static float estimated_guide_m(float distance_m)
+{
+	struct percept pc;
+
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f,
+			    distance_m);
+	percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
+		       &r.hal.frame, 0.0);
+	assert_true(pc.goal.visible);
+	return pc.goal.distance_m;
+}
+
+/* "Within join_near_m" includes a guide estimated exactly at it; one a
+ * hair beyond is approached. */
+static void explore_for_goal_near_includes_the_limit(void **state)
+{
+	float at_m = estimated_guide_m(1.3f);
+
+	(void)state;
+	r.fw.params.join_near_m = at_m;
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_NEAR, GUIDE_DONE);
+	r.fw.params.join_near_m = nextafterf(at_m, 0.0f);
+	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
+	rig_step(&r, 0.05);
+	expect(GUIDE_EXPLORE_FOR_GOAL, GUIDE_EV_GOAL_SEEN, GUIDE_APPROACH_GOAL);
 }
 
 /* The thesis's rule (join_when_goal_near = 0): a near goal is approached
@@ -1153,6 +1186,8 @@ int main(void)
 		cmocka_unit_test_setup(a_robot_in_the_line_of_sight_is_waited_for,
 				       setup),
 		cmocka_unit_test_setup(explore_for_goal_near_is_join_near_m,
+				       setup),
+		cmocka_unit_test_setup(explore_for_goal_near_includes_the_limit,
 				       setup),
 		cmocka_unit_test_setup(a_guide_stands_in_a_doorway, setup),
 		cmocka_unit_test_setup(a_guide_backs_out_of_a_doorway, setup),

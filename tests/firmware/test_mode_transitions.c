@@ -132,6 +132,21 @@ static void pusher_that_finds_nothing_turns_explorer(void **state)
 	assert_string_equal(fw_state_name(&r.fw), "guide/explore-for-object");
 }
 
+/* A pusher turned explorer has seen the object: with seek_follow_first
+ * it wanders for it and never follows a wall (docs/firmware.md). */
+static void pusher_turned_explorer_wanders(void **state)
+{
+	(void)state;
+	r.fw.params.seek_follow_after_s = 60.0f;
+	r.fw.params.seek_follow_first = 1;
+	rig_put_obp(&r, OBP_SEARCH_OBJECT);
+	rig_at(&r, 180.05);
+	expect(MODE_PUSH, MODE_EV_SEARCH_GAVE_UP, MODE_GUIDE);
+	rig_at(&r, 5000.0);
+	assert_int_equal(r.fw.guide.rec.state, GUIDE_EXPLORE_FOR_OBJECT);
+	assert_int_equal(r.fw.guide.walk.wall_side, 0);
+}
+
 /* Push Mode starts afresh when the first turn chooses it: its clocks
  * (the search's time limit, the object's last sighting) start then. */
 static void push_mode_starts_when_chosen(void **state)
@@ -226,6 +241,7 @@ int main(void)
 		cmocka_unit_test_setup(guide_done_means_push, setup),
 		cmocka_unit_test_setup(pusher_that_finds_nothing_turns_explorer,
 				       setup),
+		cmocka_unit_test_setup(pusher_turned_explorer_wanders, setup),
 		cmocka_unit_test_setup(pushers_can_search_forever, setup),
 		cmocka_unit_test_setup(
 			pusher_with_no_trail_turns_guide_at_the_object, setup),

@@ -96,6 +96,9 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(push_wall_offset_rad, 0.0f);
 	EQ(seek_follow_share, 0.0f);
 	EQ(follow_max_s, 0.0f);
+	EQ(seek_follow_after_s, 0.0f);
+	EQ(seek_follow_s, 0.0f);
+	EQ(seek_follow_first, 0);
 	EQ(trail_seek_m, 0.0f);
 	EQ(trail_pass_s, 40.0f);
 }
