@@ -477,6 +477,20 @@ static void a_guide_stands_in_a_doorway(void **state)
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
 }
 
+/* "Alike" includes sides exactly 0.15 m apart: 64 and 49 cm (0.64f -
+ * 0.49f is 0.15f to the last bit) stand in the doorway, 65 and 49 cm do
+ * not. */
+static void doorway_stand_sides_alike_at_the_limit(void **state)
+{
+	(void)state;
+	walk_to_home_through_a_doorway();
+	r.fw.params.door_stand_m = 0.7f;
+	step_with_sides_at(65, 49);
+	stays(GUIDE_APPROACH_GOAL);
+	step_with_sides_at(64, 49);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_PLACED, GUIDE_LIGHT_AND_TURN);
+}
+
 /* door_backout_s (8 s here): in a doorway's middle, walking to its goal,
  * a would-be guide backs out (row 22), reversing on both wheels; beside a
  * door post (30 and 58 cm), or with either side at 55 cm (alike, but
@@ -497,6 +511,20 @@ static void a_guide_backs_out_of_a_doorway(void **state)
 	step_with_sides_at(44, 44);
 	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
 	assert_true(r.hal.left_pwm < 0 && r.hal.right_pwm < 0);
+}
+
+/* Sides "alike" include sides exactly DOOR_CENTRED_M apart: 19 cm and
+ * 4 cm (0.19f - 0.04f is 0.15f to the last bit) back out, 20 cm and 4 cm
+ * do not. */
+static void doorway_sides_alike_at_the_limit(void **state)
+{
+	(void)state;
+	walk_to_home_through_a_doorway();
+	r.fw.params.door_backout_s = 8.0f;
+	step_with_sides_at(20, 4);
+	stays(GUIDE_APPROACH_GOAL);
+	step_with_sides_at(19, 4);
+	expect(GUIDE_APPROACH_GOAL, GUIDE_EV_DOORWAY, GUIDE_BACK_OUT);
 }
 
 /* door_backout_s 8 s: in a doorway's middle on the way Home, it backs
@@ -1190,7 +1218,10 @@ int main(void)
 		cmocka_unit_test_setup(explore_for_goal_near_includes_the_limit,
 				       setup),
 		cmocka_unit_test_setup(a_guide_stands_in_a_doorway, setup),
+		cmocka_unit_test_setup(doorway_stand_sides_alike_at_the_limit,
+				       setup),
 		cmocka_unit_test_setup(a_guide_backs_out_of_a_doorway, setup),
+		cmocka_unit_test_setup(doorway_sides_alike_at_the_limit, setup),
 		cmocka_unit_test_setup(backing_out_faces_the_goal_then_stands,
 				       setup),
 		cmocka_unit_test_setup(
