@@ -3,7 +3,6 @@
 # in the swarm's first search (seek_follow_first), in experiments 3 and 4
 # (seeds 1-50), against the default's rows of campaigns/sixteen.yaml
 # (run that too, or pass its folder to `sil_campaign compare --with-a`).
-# The maze's row at 120 s alone was stopped after 16 seeds; this runs all 50.
 #   ./sil_campaign run campaigns/seek-follow.yaml --out results/seek-follow
 scenarios: [../scenarios/exp3.yaml, ../scenarios/exp4.yaml]
 robots: [16]
