@@ -6,6 +6,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "perception.h"
 #include "rig.h"
 
 void rig_init(struct rig *r)
@@ -63,6 +64,18 @@ void rig_touch_front(struct rig *r)
 {
 	r->hal.ir[HAL_IR_FRONT_LEFT] = 3900;
 	r->hal.ir[HAL_IR_FRONT_RIGHT] = 3900;
+}
+
+void rig_percept_of_target(struct rig *r, int colour, float bearing_rad,
+			   float diameter_m, float distance_m,
+			   struct percept *pc)
+{
+	fake_hal_clear_blobs(&r->hal);
+	fake_hal_add_target(&r->hal, colour, bearing_rad, diameter_m,
+			    distance_m);
+	percept_update(pc, &r->fw.params, r->hal.ir, r->hal.sonar_cm,
+		       &r->hal.frame, 0.0);
+	fake_hal_clear_blobs(&r->hal);
 }
 
 void rig_expect_transition(const struct fsm_table *t,

@@ -39,6 +39,13 @@ void rig_run_until_transition(struct rig *r, const struct fsm_record *rec,
 void rig_touch_front(struct rig *r); /* both front IR at contact */
 #define RIG_SMALL_OBJECT_M 3.0f      /* object this far: small blob */
 
+/* What the firmware makes of a lone target of colour at bearing_rad,
+ * diameter_m wide and distance_m off (with the rig's other sensors as
+ * they are): the blobs are cleared before and after. */
+void rig_percept_of_target(struct rig *r, int colour, float bearing_rad,
+			   float diameter_m, float distance_m,
+			   struct percept *pc);
+
 /*
  * Assert that the last step took the transition from --event--> to, where
  * to is what the test expects (the thesis or docs/firmware.md), never read

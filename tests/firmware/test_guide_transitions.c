@@ -225,11 +225,8 @@ static float estimated_guide_m(float distance_m)
 {
 	struct percept pc;
 
-	fake_hal_clear_blobs(&r.hal);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f,
-			    distance_m);
-	percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
-		       &r.hal.frame, 0.0);
+	rig_percept_of_target(&r, HAL_COLOUR_ORANGE, 0.2f, 0.128f, distance_m,
+			      &pc);
 	assert_true(pc.goal.visible);
 	return pc.goal.distance_m;
 }
@@ -241,6 +238,7 @@ static void explore_for_goal_near_includes_the_limit(void **state)
 	float at_m = estimated_guide_m(1.3f);
 
 	(void)state;
+	fake_hal_add_target(&r.hal, HAL_COLOUR_ORANGE, 0.2f, 0.128f, 1.3f);
 	r.fw.params.join_near_m = at_m;
 	rig_put_guide(&r, GUIDE_EXPLORE_FOR_GOAL);
 	rig_step(&r, 0.05);

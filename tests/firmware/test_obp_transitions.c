@@ -814,11 +814,8 @@ static float estimated_robot_m(float distance_m)
 {
 	struct percept pc;
 
-	fake_hal_clear_blobs(&r.hal);
-	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, distance_m);
-	percept_update(&pc, &r.fw.params, r.hal.ir, r.hal.sonar_cm,
-		       &r.hal.frame, 0.0);
-	fake_hal_clear_blobs(&r.hal);
+	rig_percept_of_target(&r, HAL_COLOUR_GREEN, 0.0f, 0.128f, distance_m,
+			      &pc);
 	assert_true(pc.robot.visible);
 	return pc.robot.distance_m;
 }
