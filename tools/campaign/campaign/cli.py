@@ -1,4 +1,4 @@
-"""sil_campaign's verbs: run, summary, compare, ablation, status
+"""sil_campaign's verbs: run, summary, compare, ablation, pushes, status
 (docs/campaigns.md)."""
 
 import argparse
@@ -6,8 +6,8 @@ import os
 import shutil
 import sys
 
-from . import ablation, compare, figures, local, runs as runs_mod, slurm, spec, \
-    summary
+from . import ablation, compare, figures, local, pushes, runs as runs_mod, \
+    slurm, spec, summary
 
 EXIT_OK, EXIT_FAILED_RUNS, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -36,6 +36,18 @@ def _positive(text):
         raise argparse.ArgumentTypeError("'%s' is not a whole number" % text)
     if v < 1:
         raise argparse.ArgumentTypeError("needs at least 1, not %d" % v)
+    return v
+
+
+def _seconds(text):
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("'%s' is not a number of seconds"
+                                         % text)
+    if not v > 0.0 or v != v or v == float("inf"):
+        raise argparse.ArgumentTypeError("needs a time above 0 s, not %s"
+                                         % text)
     return v
 
 
@@ -160,6 +172,27 @@ def parser():
     ab.add_argument("--figure", metavar="FILE.png", help="also draw each "
                     "variant's success rate and paired time difference "
                     "against the baseline's (docs/campaigns.md)")
+    pu = sub.add_parser(
+        "pushes", help="what the pushers could see while they pushed",
+        description="For every robot-second spent in push/push-object in "
+        "DIR's finished runs, whether OBP's premise held (a goal, Home or "
+        "a standing guide, behind the object from where the robot stood) "
+        "and if not, why no goal was in view: behind a wall, out of the "
+        "camera's range, behind a robot. Prints (as Markdown) the shares "
+        "per scenario x robots x variant, for the runs brought Home and "
+        "the others apart. Reads every trajectory: about a second a run.")
+    pu.add_argument("dir", metavar="DIR")
+    pu.add_argument("--families", action="store_true",
+                    help="one row per map family: scenario names less a "
+                    "trailing -s<seed>, as sil_mapgen names its maps")
+    pu.add_argument("--until", type=_seconds, metavar="S", help="only "
+                    "each run's first S simulated seconds (the pushing that "
+                    "decided where the object went, not the hour it then "
+                    "sat in a corner)")
+    pu.add_argument("--out", metavar="FILE", help="also write the table "
+                    "to FILE")
+    pu.add_argument("--figure", metavar="FILE.png", help="also draw the "
+                    "shares as one stacked bar per row")
     st = sub.add_parser(
         "status", help="how many runs are done, running, failed",
         description="Count the runs of DIR by state: done (successes), "
@@ -314,6 +347,30 @@ def cmd_ablation(a):
     return EXIT_OK
 
 
+def cmd_pushes(a):
+    try:
+        rows = pushes.table(a.dir, a.families, a.until)
+    except (ValueError, OSError) as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    text = pushes.markdown(rows, a.dir, a.until)
+    sys.stdout.write(text)
+    if a.out and not _write_text(a.out, text):
+        return EXIT_USAGE
+    if a.figure:
+        try:
+            figures.pushes_figure(
+                rows, "%s: what the pushers could see%s" % (
+                    os.path.basename(os.path.normpath(a.dir)),
+                    "" if a.until is None else ", the first %g s of each run"
+                    % a.until), a.figure)
+        except OSError as e:
+            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
+                                                          e.strerror))
+            return EXIT_USAGE
+    return EXIT_OK
+
+
 def cmd_status(a):
     try:
         doc = runs_mod.load_folder(a.dir)
@@ -360,4 +417,6 @@ def main(argv=None):
         return cmd_compare(a)
     if a.verb == "ablation":
         return cmd_ablation(a)
+    if a.verb == "pushes":
+        return cmd_pushes(a)
     return EXIT_USAGE

@@ -345,3 +345,34 @@ def ablation_figure(rows, baseline, title, path):
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def pushes_figure(rows, title, path):
+    """Write pushes' figure to path (PNG): one horizontal bar per row of
+    its table, top to bottom in its order, split into the reasons' shares
+    of the robot-time spent pushing (OBP's premise first, in green)."""
+    from .pushes import REASONS
+    rows = [r for r in rows if r["push_min_per_run"]]
+    colours = ["#2ca02c", "#1f77b4", "#7f7f7f", "#ff7f0e", "#d62728"]
+    fig, ax = plt.subplots(figsize=(9, 1.6 + 0.3 * len(rows)))
+    fig.suptitle(title, fontsize=9)
+    ys = list(range(len(rows)))[::-1]
+    for y, r in zip(ys, rows):
+        left = 0.0
+        for k, colour in zip(REASONS, colours):
+            w = 100.0 * r["shares"][k]
+            ax.barh(y, w, left=left, color=colour, height=0.7)
+            left += w
+    ax.set_yticks(ys)
+    ax.set_yticklabels(["%s, %s robots, %s, %s (%d)" % (
+        r["scenario"], r["robots"], r["variant"], r["outcome"], r["runs"])
+        for r in rows], fontsize=7)
+    ax.set_xlim(0, 100)
+    ax.set_xlabel("share of the robot-time spent pushing (%)", fontsize=8)
+    ax.legend(handles=[Patch(color=c, label=k)
+                       for k, c in zip(REASONS, colours)], fontsize=7,
+              loc="lower center", bbox_to_anchor=(0.5, 1.0),
+              ncol=len(REASONS), frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)

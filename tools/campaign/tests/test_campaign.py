@@ -499,7 +499,7 @@ class CampaignTest(unittest.TestCase):
 
     def test_help_everywhere(self):
         for verb in ([], ["run"], ["summary"], ["compare"],
-                     ["ablation"], ["status"]):
+                     ["ablation"], ["pushes"], ["status"]):
             p = subprocess.run([SIL_CAMPAIGN] + verb + ["--help"],
                                capture_output=True, text=True)
             self.assertEqual(p.returncode, 0)
@@ -548,6 +548,14 @@ class RealSilRunTest(unittest.TestCase):
             self.assertEqual(r["firmware_preset"], "thesis")
             self.assertEqual(r["firmware"]["abandon_on_any_robot"], 1)
             self.assertEqual(r["time_limit_s"], 1)
+            # pushes reads the real trajectories' columns: the run is
+            # read (no "(0 read)"), its one second holds no pushing.
+            p = subprocess.run([SIL_CAMPAIGN, "pushes",
+                                os.path.join(d, "out")],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| exp1 | 2 | thesis | not Home | 1 | 0.0 |",
+                          p.stdout)
 
 
 if __name__ == "__main__":
