@@ -188,6 +188,11 @@ struct fw_params {
 	float push_wall_offset_rad; /* ... aims this far off the object's
 				     centre toward it, so the push slides
 				     the object off the wall; 0 = straight */
+	/* Ours: a check turn that saw no goal, with none seen for this long
+	 * (0 = push from here, OBP), first goes half round the object and
+	 * pushes from its far side: the object goes back the way the robot
+	 * came, which is most often toward Home (docs/firmware.md). */
+	float blind_retrace_s;
 };
 
 /* The defaults documented in docs/firmware.md. */

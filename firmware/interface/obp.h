@@ -19,6 +19,7 @@ enum obp_state {
 	OBP_MOVE_AROUND_OBJECT,
 	OBP_REST,       /* ours (thesis's future work): out of the way */
 	OBP_TRAIL_LOST, /* ours: hand over to Guide Mode (final) */
+	OBP_GO_ROUND,   /* ours: half round the object before a blind push */
 	OBP_STATE_COUNT
 };
 
@@ -38,10 +39,13 @@ enum obp_event {
 				  may hide it */
 	OBP_EV_GOAL_UNSEEN, /* no goal in the turn, nor for long before:
 				  a wall may hide it */
+	OBP_EV_GOAL_BLIND,  /* likewise, and the robot has not yet gone
+				  round to push it back the way it came */
+	OBP_EV_GONE_ROUND,  /* half round the object */
 	OBP_EVENT_COUNT
 };
 
-#define OBP_TRANSITION_COUNT 19
+#define OBP_TRANSITION_COUNT 24
 
 extern const struct fsm_table obp_table;
 
@@ -64,6 +68,16 @@ struct obp_ctx {
 	float goal_off_object_rad; /* in the last check, the goal seen
 				      beside the object: its bearing less
 				      the object's (left positive); 0 none */
+	/* Going round (blind_retrace_s): how far round the object so far,
+	 * from the heading the wheels turned it (the tick before's command
+	 * since round_tick_s) and the object's bearing then and now. */
+	float round_heading_rad;
+	float round_rate_rad_s;
+	float round_bearing_rad;
+	double round_tick_s;
+	uint8_t retraced; /* gone round since it last saw a goal or found
+			     the object (a search; a rest ends in one):
+			     the next blind check pushes */
 };
 
 enum obp_outcome {

@@ -29,6 +29,11 @@
 
 #define FW_TWO_PI 6.283185307179586
 
+/* Going round before a blind push (ours): half a turn round the object,
+ * in at most this long. */
+#define GO_ROUND_RAD 3.141592653589793
+#define GO_ROUND_MAX_S 40.0
+
 static const char *const obp_event_names[] = {
 	[OBP_EV_OBJECT_SEEN] = "object-seen",
 	[OBP_EV_OBJECT_LOST] = "object-lost",
@@ -42,6 +47,8 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_GOAL_HIDDEN] = "goal-hidden",
 	[OBP_EV_GOAL_UNSURE] = "goal-unsure",
 	[OBP_EV_GOAL_UNSEEN] = "goal-unseen",
+	[OBP_EV_GOAL_BLIND] = "goal-blind",
+	[OBP_EV_GONE_ROUND] = "gone-round",
 };
 
 /* docs/firmware.md, "Push Mode": one row a line, as
@@ -67,6 +74,11 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_MOVE_AROUND_OBJECT, OBP_EV_GOAL_HIDDEN, OBP_APPROACH_OBJECT },
 	{ OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSURE, OBP_APPROACH_OBJECT },
 	{ OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_UNSEEN, OBP_MOVE_AROUND_OBJECT },
+	{ OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_BLIND, OBP_GO_ROUND },
+	{ OBP_GO_ROUND, OBP_EV_GONE_ROUND, OBP_APPROACH_OBJECT },
+	{ OBP_GO_ROUND, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT },
+	{ OBP_GO_ROUND, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT },
+	{ OBP_GO_ROUND, OBP_EV_TIMEOUT, OBP_APPROACH_OBJECT },
 };
 /* clang-format on */
 
@@ -122,6 +134,7 @@ static void search_entry(void *c, const struct fsm_io *io)
 	struct obp_ctx *ctx = c;
 
 	ctx->checks_here = 0;
+	ctx->retraced = 0;
 	motion_walk_reset(&ctx->walk, io->rng, io->p, io->pc->now_s);
 }
 
@@ -241,6 +254,12 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	if (io->p->push_unseen_s > 0.0f &&
 	    io->pc->now_s - ctx->goal_seen_s > (double)io->p->push_unseen_s)
 		return OBP_EV_GOAL_UNSEEN;
+	/* Pushed from where it arrived, the object goes on away from where
+	 * the robot came from; with no goal in view for long that is most
+	 * often away from Home too. Go round and push it back, once. */
+	if (io->p->blind_retrace_s > 0.0f && !ctx->retraced &&
+	    io->pc->now_s - ctx->goal_seen_s > (double)io->p->blind_retrace_s)
+		return OBP_EV_GOAL_BLIND;
 	return OBP_EV_GOAL_OCCLUDED;
 }
 
@@ -373,6 +392,70 @@ static void move_around_act(void *c, const struct fsm_io *io)
 		     p->cruise_pwm, 1, io->cmd);
 }
 
+/* ---- Go Round: half round the object before a blind push ---------- */
+
+/* The heading's turn rate the wheels give: a turn on the spot at
+ * turn_pwm each way takes scan_duration_s. */
+static float heading_rate_rad_s(const struct fw_params *p,
+				const struct fw_command *cmd)
+{
+	if (p->turn_pwm <= 0 || !(p->scan_duration_s > 0.0f))
+		return 0.0f;
+	return (float)(cmd->right_pwm - cmd->left_pwm) /
+	       (2.0f * (float)p->turn_pwm) * (float)FW_TWO_PI /
+	       p->scan_duration_s;
+}
+
+/* How far round the object the robot has gone: the direction from the
+ * robot to the object turns by the robot's heading plus the object's
+ * bearing. */
+static float gone_round_rad(const struct obp_ctx *ctx)
+{
+	return ctx->round_heading_rad + ctx->object_bearing -
+	       ctx->round_bearing_rad;
+}
+
+/* Set retraced on entry: whether it gets all the way round or not, the
+ * next blind check pushes, so going round never repeats. */
+static void go_round_entry(void *c, const struct fsm_io *io)
+{
+	struct obp_ctx *ctx = c;
+
+	ctx->retraced = 1;
+	ctx->circle_dir = fw_rng_sign(io->rng);
+	ctx->round_heading_rad = 0.0f;
+	ctx->round_rate_rad_s = 0.0f;
+	ctx->round_bearing_rad = ctx->object_bearing;
+	ctx->round_tick_s = io->pc->now_s;
+}
+
+static uint8_t go_round_event(const void *c, const struct fsm_io *io)
+{
+	const struct obp_ctx *ctx = c;
+
+	if (object_lost(ctx, io))
+		return OBP_EV_OBJECT_LOST;
+	if (goal_seen(io->p, io->pc))
+		return OBP_EV_GOAL_VISIBLE;
+	if (fabsf(gone_round_rad(ctx)) >= (float)GO_ROUND_RAD)
+		return OBP_EV_GONE_ROUND;
+	return in_state(ctx, io) > GO_ROUND_MAX_S ? OBP_EV_TIMEOUT :
+						    FSM_NO_EVENT;
+}
+
+/* As Move Around (back off, circle at a distance), counting the turn. */
+static void go_round_act(void *c, const struct fsm_io *io)
+{
+	struct obp_ctx *ctx = c;
+	double now_s = io->pc->now_s;
+
+	ctx->round_heading_rad += ctx->round_rate_rad_s *
+				  (float)(now_s - ctx->round_tick_s);
+	ctx->round_tick_s = now_s;
+	move_around_act(c, io);
+	ctx->round_rate_rad_s = heading_rate_rad_s(io->p, io->cmd);
+}
+
 /* ---- Rest: step back and walk away, out of the pushers' way ------- */
 
 static void rest_entry(void *c, const struct fsm_io *io)
@@ -456,6 +539,12 @@ static const struct fsm_state obp_states[] = {
 	[OBP_TRAIL_LOST] = {
 		.name = "push/trail-lost",
 		.act = stop_act,
+	},
+	[OBP_GO_ROUND] = {
+		.name = "push/go-round-object",
+		.on_entry = go_round_entry,
+		.pick_event = go_round_event,
+		.act = go_round_act,
 	},
 };
 
@@ -548,6 +637,11 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	ctx->robot_behind_s = -1.0;
 	ctx->checks_here = 0;
 	ctx->goal_off_object_rad = 0.0f;
+	ctx->round_heading_rad = 0.0f;
+	ctx->round_rate_rad_s = 0.0f;
+	ctx->round_bearing_rad = 0.0f;
+	ctx->round_tick_s = now_s;
+	ctx->retraced = 0;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 
@@ -563,6 +657,7 @@ enum obp_outcome obp_step(struct obp_ctx *ctx, struct fw_rng *rng,
 	}
 	if (pc->goal.visible) {
 		ctx->goal_seen_s = pc->now_s;
+		ctx->retraced = 0;
 		ctx->goal_side = goal_side_of_object(ctx, p, pc);
 		if (goal_by_object(pc)) {
 			ctx->goal_by_object_s = pc->now_s;

@@ -105,6 +105,7 @@ const struct fw_param_desc fw_param_table[] = {
 	ROW(push_goal_gain, FW_PARAM_FLOAT, 0, 2, 0, ""),
 	METRES(push_wall_m, 0),
 	RADIANS(push_wall_offset_rad),
+	SECONDS(blind_retrace_s, 0),
 };
 
 const size_t fw_param_count = sizeof(fw_param_table) /

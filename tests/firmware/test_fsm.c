@@ -46,12 +46,12 @@ static void reset_starts_afresh(void **state)
 	assert_true(rec.entered_s == 7.0);
 	assert_int_equal(rec.last_transition, FSM_NO_TRANSITION);
 	assert_int_equal(rec.transition_count, 0);
-	/* The last row of a table is found too (a check that saw no goal
-	 * for long: circle the object). */
-	fsm_reset(&rec, OBP_CHECK_FOR_GOAL, 0.0);
-	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_GOAL_UNSEEN, 1.0),
+	/* The last row of a table is found too (going round the object for
+	 * too long: approach it and push). */
+	fsm_reset(&rec, OBP_GO_ROUND, 0.0);
+	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_TIMEOUT, 1.0),
 			 OBP_TRANSITION_COUNT - 1);
-	assert_int_equal(rec.state, OBP_MOVE_AROUND_OBJECT);
+	assert_int_equal(rec.state, OBP_APPROACH_OBJECT);
 }
 
 static void unknown_event_changes_nothing(void **state)
@@ -88,7 +88,7 @@ static void names_are_bounded(void **state)
 	assert_string_equal(fsm_state_name(&guide_table, GUIDE_STATE_COUNT),
 			    "?");
 	assert_string_equal(fsm_state_name(&obp_table, OBP_STATE_COUNT - 1),
-			    "push/trail-lost");
+			    "push/go-round-object");
 	assert_string_equal(fsm_event_name(&mode_table, 99), "?");
 	assert_string_equal(fsm_event_name(&obp_table, OBP_EVENT_COUNT), "?");
 	assert_string_equal(fsm_event_name(&obp_table, OBP_EV_TIMEOUT),

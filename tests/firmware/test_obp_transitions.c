@@ -959,6 +959,169 @@ static void a_goal_seen_lets_the_check_push(void **state)
 	check_ends(1000.0, 1006.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
 }
 
+/* obp_table row 19 (blind_retrace_s 20, off by default): a check turn
+ * that saw no goal, with none seen for more than 20 s, goes round the
+ * object before it pushes: pushed from where it arrived, the object would
+ * go on away from where the robot came. Exactly 20 s still pushes. */
+static void a_blind_check_goes_round_first(void **state)
+{
+	(void)state;
+	r.fw.params.blind_retrace_s = 20.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL); /* Push Mode from t = 0 */
+	see_object_touching();
+	check_ends(14.0, 20.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	check_ends(14.2, 20.2, OBP_EV_GOAL_BLIND, OBP_GO_ROUND);
+}
+
+/* Once round, the next blind check pushes: going round never repeats
+ * until a goal comes into view, or the object is lost and found again;
+ * blind_retrace_s 0 pushes at once (OBP). */
+static void going_round_happens_once_a_stint(void **state)
+{
+	(void)state;
+	r.fw.params.blind_retrace_s = 20.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	check_ends(24.0, 30.0, OBP_EV_GOAL_BLIND, OBP_GO_ROUND);
+	check_ends(54.0, 60.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 100, 103);
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 100.0);
+	rig_at(&r, 100.05);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+	fake_hal_clear_blobs(&r.hal);
+	see_object_touching();
+	check_ends(114.0, 120.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+	check_ends(114.1, 120.1, OBP_EV_GOAL_BLIND, OBP_GO_ROUND);
+
+	/* Lost while going round (last seen at 120.1 s) and found again:
+	 * a fresh arrival goes round again. */
+	fake_hal_clear_blobs(&r.hal);
+	r.hal.ir[HAL_IR_FRONT_LEFT] = 0;
+	r.hal.ir[HAL_IR_FRONT_RIGHT] = 0;
+	rig_at(&r, 122.15);
+	expect(OBP_GO_ROUND, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT);
+	see_object_touching();
+	check_ends(134.0, 140.0, OBP_EV_GOAL_BLIND, OBP_GO_ROUND);
+
+	r.fw.params.blind_retrace_s = 0.0f;
+	fake_hal_clear_blobs(&r.hal);
+	see_object_touching();
+	check_ends(1000.0, 1006.0, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+}
+
+static void see_object_at(float bearing_rad)
+{
+	fake_hal_clear_blobs(&r.hal);
+	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, bearing_rad, 0.45f, 2.0f);
+}
+
+/* Enter Go Round at t0 from a blind check, the object straight ahead. */
+static double start_going_round(void)
+{
+	r.fw.params.blind_retrace_s = 20.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	check_ends(94.0, 100.0, OBP_EV_GOAL_BLIND, OBP_GO_ROUND);
+	return 100.0;
+}
+
+/* Row 20: half round the object, it approaches it again to push. The
+ * direction to the object turns by the robot's heading, from its wheels
+ * at a full turn per scan_duration_s (2.7 s: 2.327 rad/s), plus the
+ * object's bearing. Backed off for 1 s with the object seen 0.5 rad to
+ * the left, then turned left on the spot toward it (out of view now),
+ * the robot is half round after (3.1416 - 0.5) / 2.327 = 1.135 s. */
+static void going_round_ends_half_way_round(void **state)
+{
+	double t0;
+
+	(void)state;
+	t0 = start_going_round();
+	see_object_at(0.5f);
+	rig_at(&r, t0 + 0.95);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, t0 + 1.0);
+	rig_run_until_transition(&r, &r.fw.obp.rec, 1.1);
+	stays(OBP_GO_ROUND);
+	rig_run_until_transition(&r, &r.fw.obp.rec, 0.1);
+	expect(OBP_GO_ROUND, OBP_EV_GONE_ROUND, OBP_APPROACH_OBJECT);
+}
+
+/* ... counted from the object's bearing when going round began: seen
+ * 0.2 rad to the right then, with the heading turned 2.8 rad, the object
+ * seen 0.1 rad to the left leaves the robot short of half round (3.1
+ * rad), 0.2 rad to the left is past it (3.2 rad). */
+static void going_round_counts_the_object_bearing(void **state)
+{
+	(void)state;
+	r.fw.params.blind_retrace_s = 20.0f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_at(-0.2f);
+	rig_touch_front(&r);
+	check_ends(94.0, 100.0, OBP_EV_GOAL_BLIND, OBP_GO_ROUND);
+	r.hal.ir[HAL_IR_FRONT_LEFT] = 0;
+	r.hal.ir[HAL_IR_FRONT_RIGHT] = 0;
+	r.fw.obp.round_heading_rad = 2.8f;
+	see_object_at(0.1f);
+	rig_at(&r, 100.5); /* backing off: wheels straight */
+	stays(OBP_GO_ROUND);
+	see_object_at(0.2f);
+	rig_at(&r, 100.55);
+	expect(OBP_GO_ROUND, OBP_EV_GONE_ROUND, OBP_APPROACH_OBJECT);
+}
+
+/* Row 21: a goal in view while going round: circle as OBP does. */
+static void going_round_sees_a_goal(void **state)
+{
+	double t0;
+
+	(void)state;
+	t0 = start_going_round();
+	see_object_at(0.0f);
+	fake_hal_add_blob(&r.hal, HAL_COLOUR_ORANGE, 10, 13);
+	rig_at(&r, t0 + 0.05);
+	expect(OBP_GO_ROUND, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT);
+}
+
+/* Row 22: the object out of view target_lost_s (2 s) is not yet lost, a
+ * tick more is. */
+static void going_round_loses_the_object(void **state)
+{
+	double t0;
+
+	(void)state;
+	t0 = start_going_round();
+	fake_hal_clear_blobs(&r.hal);
+	r.hal.ir[HAL_IR_FRONT_LEFT] = 0;
+	r.hal.ir[HAL_IR_FRONT_RIGHT] = 0;
+	rig_at(&r, t0 + 0.5);
+	r.fw.obp.round_heading_rad = 0.0f;
+	r.fw.obp.round_rate_rad_s = 0.0f;
+	r.fw.params.turn_pwm = 0; /* no turn counted: only the clock runs */
+	rig_at(&r, t0 + 2.0);
+	stays(OBP_GO_ROUND);
+	rig_at(&r, t0 + 2.05);
+	expect(OBP_GO_ROUND, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT);
+}
+
+/* Row 23: not round in 40 s (held back by robots and walls), it
+ * approaches and pushes anyway: exactly 40 s is not yet over. */
+static void going_round_gives_up(void **state)
+{
+	double t0;
+
+	(void)state;
+	t0 = start_going_round();
+	r.fw.params.turn_pwm = 0; /* no turn counted: only the clock runs */
+	see_object_at(0.0f);
+	rig_at(&r, t0 + 40.0);
+	stays(OBP_GO_ROUND);
+	rig_at(&r, t0 + 40.05);
+	expect(OBP_GO_ROUND, OBP_EV_TIMEOUT, OBP_APPROACH_OBJECT);
+}
+
 static void every_transition_is_tested(void **state)
 {
 	(void)state;
@@ -1031,6 +1194,14 @@ int main(void)
 		cmocka_unit_test_setup(a_check_with_no_goal_for_long_circles,
 				       setup),
 		cmocka_unit_test_setup(a_goal_seen_lets_the_check_push, setup),
+		cmocka_unit_test_setup(a_blind_check_goes_round_first, setup),
+		cmocka_unit_test_setup(going_round_happens_once_a_stint, setup),
+		cmocka_unit_test_setup(going_round_ends_half_way_round, setup),
+		cmocka_unit_test_setup(going_round_counts_the_object_bearing,
+				       setup),
+		cmocka_unit_test_setup(going_round_sees_a_goal, setup),
+		cmocka_unit_test_setup(going_round_loses_the_object, setup),
+		cmocka_unit_test_setup(going_round_gives_up, setup),
 		cmocka_unit_test(every_transition_is_tested),
 	};
 

@@ -85,6 +85,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(rest_stand, 0);
 	EQ(trail_repair_s, 0.0f);
 	EQ(push_unseen_s, 0.0f);
+	EQ(blind_retrace_s, 0.0f);
 	EQ(push_goal_gain, 0.0f);
 	EQ(guide_wait_max_s, 0.0f);
 	EQ(abandon_max, 0);
