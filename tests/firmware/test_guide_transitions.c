@@ -739,6 +739,9 @@ static void abandons_are_capped(void **state)
 	see_home_blocked();
 	rig_step(&r, 0.05);
 	stays(GUIDE_APPROACH_GOAL);
+	/* With no wait (abandon_wait_s 0) it walks on toward the goal
+	 * rather than stand behind the robot in the way for ever. */
+	assert_true(r.hal.left_pwm > 0 && r.hal.right_pwm > 0);
 	fake_hal_clear_blobs(&r.hal);
 	see_home_at(r.fw.params.guide_spacing_home_m - 0.8f);
 	fake_hal_add_target(&r.hal, HAL_COLOUR_GREEN, 0.0f, 0.128f, 1.0f);

@@ -291,6 +291,22 @@ def _write_text(path, text):
     return True
 
 
+def _emit(a, text, draw):
+    """Print a verb's table, write it to --out and draw --figure with
+    draw(path): EXIT_USAGE (the file named) when one cannot be written."""
+    sys.stdout.write(text)
+    if a.out and not _write_text(a.out, text):
+        return EXIT_USAGE
+    if a.figure:
+        try:
+            draw(a.figure)
+        except OSError as e:
+            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
+                                                          e.strerror))
+            return EXIT_USAGE
+    return EXIT_OK
+
+
 def _side_label(dirs, variant):
     """'a + b (variant)': the folders' last names, for a figure's title."""
     return "%s (%s)" % (" + ".join(os.path.basename(os.path.normpath(d))
@@ -308,19 +324,9 @@ def cmd_compare(a):
         return EXIT_USAGE
     text = compare.markdown(rows, " + ".join([a.dir_a] + a.with_a), name_a,
                             " + ".join([a.dir_b] + a.with_b), name_b)
-    sys.stdout.write(text)
-    if a.out and not _write_text(a.out, text):
-        return EXIT_USAGE
-    if a.figure:
-        try:
-            figures.compare_figure(
-                rows, _side_label([a.dir_a] + a.with_a, name_a),
-                _side_label([a.dir_b] + a.with_b, name_b), a.figure)
-        except OSError as e:
-            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
-                                                          e.strerror))
-            return EXIT_USAGE
-    return EXIT_OK
+    return _emit(a, text, lambda path: figures.compare_figure(
+        rows, _side_label([a.dir_a] + a.with_a, name_a),
+        _side_label([a.dir_b] + a.with_b, name_b), path))
 
 
 def cmd_ablation(a):
@@ -331,20 +337,10 @@ def cmd_ablation(a):
         sys.stderr.write("sil_campaign: %s\n" % e)
         return EXIT_USAGE
     text = ablation.markdown(rows, roots, a.baseline)
-    sys.stdout.write(text)
-    if a.out and not _write_text(a.out, text):
-        return EXIT_USAGE
-    if a.figure:
-        try:
-            figures.ablation_figure(
-                rows, a.baseline, "%s: each variant against %s, run by run"
-                % (" + ".join(os.path.basename(os.path.normpath(d))
-                              for d in roots), a.baseline), a.figure)
-        except OSError as e:
-            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
-                                                          e.strerror))
-            return EXIT_USAGE
-    return EXIT_OK
+    return _emit(a, text, lambda path: figures.ablation_figure(
+        rows, a.baseline, "%s: each variant against %s, run by run"
+        % (" + ".join(os.path.basename(os.path.normpath(d))
+                      for d in roots), a.baseline), path))
 
 
 def cmd_pushes(a):
@@ -354,21 +350,11 @@ def cmd_pushes(a):
         sys.stderr.write("sil_campaign: %s\n" % e)
         return EXIT_USAGE
     text = pushes.markdown(rows, a.dir, a.until)
-    sys.stdout.write(text)
-    if a.out and not _write_text(a.out, text):
-        return EXIT_USAGE
-    if a.figure:
-        try:
-            figures.pushes_figure(
-                rows, "%s: what the pushers could see%s" % (
-                    os.path.basename(os.path.normpath(a.dir)),
-                    "" if a.until is None else ", the first %g s of each run"
-                    % a.until), a.figure)
-        except OSError as e:
-            sys.stderr.write("sil_campaign: %s: %s\n" % (a.figure,
-                                                          e.strerror))
-            return EXIT_USAGE
-    return EXIT_OK
+    return _emit(a, text, lambda path: figures.pushes_figure(
+        rows, "%s: what the pushers could see%s" % (
+            os.path.basename(os.path.normpath(a.dir)),
+            "" if a.until is None else ", the first %g s of each run"
+            % a.until), path))
 
 
 def cmd_status(a):
