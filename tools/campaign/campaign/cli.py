@@ -1,5 +1,5 @@
-"""sil_campaign's verbs: run, summary, compare, ablation, pushes, status
-(docs/campaigns.md)."""
+"""sil_campaign's verbs: run, summary, compare, ablation, pushes, states,
+status (docs/campaigns.md)."""
 
 import argparse
 import os
@@ -7,7 +7,7 @@ import shutil
 import sys
 
 from . import ablation, compare, figures, local, pushes, runs as runs_mod, \
-    slurm, spec, summary
+    slurm, spec, states, summary
 
 EXIT_OK, EXIT_FAILED_RUNS, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -185,6 +185,9 @@ def parser():
     pu.add_argument("--families", action="store_true",
                     help="one row per map family: scenario names less a "
                     "trailing -s<seed>, as sil_mapgen names its maps")
+    pu.add_argument("--variant", metavar="NAME", action="append",
+                    dest="variants", help="only this variant's runs "
+                    "(repeatable; default: all)")
     pu.add_argument("--until", type=_seconds, metavar="S", help="only "
                     "each run's first S simulated seconds (the pushing that "
                     "decided where the object went, not the hour it then "
@@ -193,6 +196,29 @@ def parser():
                     "to FILE")
     pu.add_argument("--figure", metavar="FILE.png", help="also draw the "
                     "shares as one stacked bar per row")
+    sa = sub.add_parser(
+        "states", help="where the robots' time went, and how much of it "
+        "moved the object",
+        description="From DIR's finished runs' trajectories: the share of "
+        "the robots' time in each firmware state, and from the object's "
+        "first move on, the share of the time it moved and how many "
+        "robots pushed at once (the 2 kg object needs two). Prints (as "
+        "Markdown) both per scenario x robots x variant, for the runs "
+        "brought Home and the others apart. Reads every trajectory: "
+        "a few hundredths of a second a run.")
+    sa.add_argument("dir", metavar="DIR")
+    sa.add_argument("--families", action="store_true",
+                    help="one row per map family: scenario names less a "
+                    "trailing -s<seed>, as sil_mapgen names its maps")
+    sa.add_argument("--variant", metavar="NAME", action="append",
+                    dest="variants", help="only this variant's runs "
+                    "(repeatable; default: all)")
+    sa.add_argument("--until", type=_seconds, metavar="S", help="only "
+                    "each run's first S simulated seconds")
+    sa.add_argument("--out", metavar="FILE", help="also write the tables "
+                    "to FILE")
+    sa.add_argument("--figure", metavar="FILE.png", help="also draw both "
+                    "as stacked bars, one row per table row")
     st = sub.add_parser(
         "status", help="how many runs are done, running, failed",
         description="Count the runs of DIR by state: done (successes), "
@@ -345,13 +371,27 @@ def cmd_ablation(a):
 
 def cmd_pushes(a):
     try:
-        rows = pushes.table(a.dir, a.families, a.until)
+        rows = pushes.table(a.dir, a.families, a.until, a.variants)
     except (ValueError, OSError) as e:
         sys.stderr.write("sil_campaign: %s\n" % e)
         return EXIT_USAGE
     text = pushes.markdown(rows, a.dir, a.until)
     return _emit(a, text, lambda path: figures.pushes_figure(
         rows, "%s: what the pushers could see%s" % (
+            os.path.basename(os.path.normpath(a.dir)),
+            "" if a.until is None else ", the first %g s of each run"
+            % a.until), path))
+
+
+def cmd_states(a):
+    try:
+        rows = states.table(a.dir, a.families, a.until, a.variants)
+    except (ValueError, OSError) as e:
+        sys.stderr.write("sil_campaign: %s\n" % e)
+        return EXIT_USAGE
+    text = states.markdown(rows, a.dir, a.until)
+    return _emit(a, text, lambda path: figures.states_figure(
+        rows, "%s: where the robots' time went%s" % (
             os.path.basename(os.path.normpath(a.dir)),
             "" if a.until is None else ", the first %g s of each run"
             % a.until), path))
@@ -405,4 +445,6 @@ def main(argv=None):
         return cmd_ablation(a)
     if a.verb == "pushes":
         return cmd_pushes(a)
+    if a.verb == "states":
+        return cmd_states(a)
     return EXIT_USAGE

@@ -376,3 +376,59 @@ def pushes_figure(rows, title, path):
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
+
+
+def states_figure(rows, title, path):
+    """Write states' figure to path (PNG): per row of its tables, top to
+    bottom in their order, one bar of the robot-time's shares by state
+    (the table's columns, then other) and, beside it, one bar of the time
+    from the object's first move by how many robots pushed at once, with
+    the share the object moved marked on it."""
+    from .states import AT_ONCE, columns
+    rows = [r for r in rows if r["states"]]
+    cols = columns(rows)
+    colours = plt.get_cmap("tab20").colors
+    at_once_colours = ["#bbbbbb", "#ff7f0e", "#2ca02c", "#1a5e1a"]
+    fig, (left, right) = plt.subplots(
+        1, 2, figsize=(13, 1.8 + 0.3 * len(rows)), sharey=True,
+        gridspec_kw={"width_ratios": [3, 2]})
+    fig.suptitle(title, fontsize=9)
+    ys = list(range(len(rows)))[::-1]
+    for y, r in zip(ys, rows):
+        x = 0.0
+        shares = [r["states"].get(k, 0.0) for k in cols]
+        shares.append(1.0 - sum(shares))
+        for i, w in enumerate(shares):
+            left.barh(y, 100.0 * w, left=x, height=0.7,
+                      color="#eeeeee" if i == len(cols)
+                      else colours[i % len(colours)])
+            x += 100.0 * w
+        if r["at_once"]:
+            x = 0.0
+            for w, c in zip(r["at_once"], at_once_colours):
+                right.barh(y, 100.0 * w, left=x, color=c, height=0.7)
+                x += 100.0 * w
+            right.plot([100.0 * r["moving"]], [y], marker="|", color="k",
+                       markersize=12, mew=2)
+    left.set_yticks(ys)
+    left.set_yticklabels(["%s, %s robots, %s, %s (%d)" % (
+        r["scenario"], r["robots"], r["variant"], r["outcome"], r["runs"])
+        for r in rows], fontsize=7)
+    for ax in (left, right):
+        ax.set_xlim(0, 100)
+    left.set_xlabel("share of the robots' time by state (%)", fontsize=8)
+    right.set_xlabel("from the object's first move: share of the time with "
+                     "so many robots pushing (%);\n| the share the object "
+                     "moved", fontsize=8)
+    left.legend(handles=[Patch(color=colours[i % len(colours)], label=k)
+                         for i, k in enumerate(cols)] +
+                [Patch(color="#eeeeee", label="other")], fontsize=6,
+                loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4,
+                frameon=False)
+    right.legend(handles=[Patch(color=c, label=k) for k, c in
+                          zip(AT_ONCE, at_once_colours)], fontsize=7,
+                 loc="lower center", bbox_to_anchor=(0.5, 1.0),
+                 ncol=len(AT_ONCE), frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)

@@ -22,14 +22,10 @@ Lines run centre to centre on the floor plan: heights, the camera's
 counts as hidden or clear by its centre alone. The shares are of the
 robot-time spent pushing."""
 
-import csv
-import glob
 import math
 import os
 
-from . import outcome
-from . import runs as runs_mod
-from .compare import MAP_SEED_RE
+from . import outcome, tracks
 
 REASONS = ("behind the object", "in view", "behind a wall", "out of range",
            "behind a robot")
@@ -108,24 +104,14 @@ def classify(pusher, obj, obj_radius, home, home_radius, guides, others,
     return "behind a robot"
 
 
-def _read_track(path):
-    """{t in ms: row} of a trajectory CSV, and its columns."""
-    with open(path, newline="", encoding="utf-8") as f:
-        rows = csv.reader(f)
-        head = next(rows)
-        return head, {int(round(float(r[0]) * 1000.0)): r for r in rows if r}
-
-
 def of_run(run_dir, scenario, until_s=None):
     """{reason: robot-seconds spent pushing} of one finished run folder
     (up to until_s of simulated time, when given), from its object.csv
     and robot_*.csv; {} when they cannot be read."""
     try:
-        _, obj = _read_track(os.path.join(run_dir, "object.csv"))
-        robots = []
-        for path in sorted(glob.glob(os.path.join(run_dir, "robot_*.csv"))):
-            head, track = _read_track(path)
-            robots.append((head.index("state"), head.index("guide"), track))
+        _, obj = tracks.read_track(os.path.join(run_dir, "object.csv"))
+        robots = [(head.index("state"), head.index("guide"), track)
+                  for head, track in tracks.robot_tracks(run_dir)]
         rects, _ = outcome.solids(scenario)
         home = scenario["home"]["position"]
         home_radius = float(scenario["home"].get("radius", 0.25))
@@ -157,42 +143,22 @@ def of_run(run_dir, scenario, until_s=None):
     return out
 
 
-def table(root, families=False, until_s=None):
+def table(root, families=False, until_s=None, variants=None):
     """Rows of pushes' table: per scenario (or map family) x robots x
     variant x outcome ("Home" or "not Home", in that order), the runs, the
     robot-minutes spent pushing per run (up to until_s) and each reason's
     share of them."""
-    doc = runs_mod.load_folder(root)
-    scenarios, groups, order = {}, {}, []
-    for run in doc["runs"]:
-        state, result = runs_mod.state_of(root, run)
-        if state != "done":
-            continue
-        label = run["label"]
-        if families:
-            label = MAP_SEED_RE.sub("", label)
-        key = (label, result["robots"], run["variant"],
-               "Home" if result["success"] else "not Home")
-        scen = outcome.load_scenario(run["scenario"], scenarios)
-        got = of_run(runs_mod.run_dir(root, run), scen, until_s) \
-            if scen else {}
-        if key not in groups:
-            groups[key] = {"runs": 0, "read": 0,
-                           "time": dict.fromkeys(REASONS, 0.0)}
-            order.append(key)
-        g = groups[key]
-        g["runs"] += 1
-        if got:
-            g["read"] += 1
-            for k in REASONS:
-                g["time"][k] += got[k]
-    first = {}
-    for key in order:
-        first.setdefault(key[:3], len(first))
-    order.sort(key=lambda k: (first[k[:3]], k[3] != "Home"))
-    rows = []
-    for key in order:
-        g = groups[key]
+    scenarios, rows = {}, []
+    for key, members in tracks.grouped(root, families, variants):
+        g = {"runs": len(members), "read": 0,
+             "time": dict.fromkeys(REASONS, 0.0)}
+        for run, _, run_dir in members:
+            scen = outcome.load_scenario(run["scenario"], scenarios)
+            got = of_run(run_dir, scen, until_s) if scen else {}
+            if got:
+                g["read"] += 1
+                for k in REASONS:
+                    g["time"][k] += got[k]
         total = sum(g["time"].values())
         rows.append({"scenario": key[0], "robots": key[1],
                      "variant": key[2], "outcome": key[3],

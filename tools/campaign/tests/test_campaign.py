@@ -499,7 +499,7 @@ class CampaignTest(unittest.TestCase):
 
     def test_help_everywhere(self):
         for verb in ([], ["run"], ["summary"], ["compare"],
-                     ["ablation"], ["pushes"], ["status"]):
+                     ["ablation"], ["pushes"], ["states"], ["status"]):
             p = subprocess.run([SIL_CAMPAIGN] + verb + ["--help"],
                                capture_output=True, text=True)
             self.assertEqual(p.returncode, 0)
@@ -556,6 +556,31 @@ class RealSilRunTest(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| exp1 | 2 | thesis | not Home | 1 | 0.0 |",
                           p.stdout)
+            # so does states: two robots sampled at 0, 0.5 and 1 s, 3
+            # robot-seconds (0.05 robot-min), all of them in the first
+            # check for Home and the object; the object never moved.
+            p = subprocess.run([SIL_CAMPAIGN, "states",
+                                os.path.join(d, "out")],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| check-home-object | other |", p.stdout)
+            self.assertIn("| exp1 | 2 | thesis | not Home | 1 | 0.1 | "
+                          "100 % | 0 % |", p.stdout)
+            self.assertIn("| exp1 | 2 | thesis | not Home | 0 of 1 |  |  |",
+                          p.stdout)
+            # --variant keeps only the named variant's runs: this one is
+            # all of them; a name the folder does not hold is an error.
+            only = subprocess.run([SIL_CAMPAIGN, "states", "--variant",
+                                   "thesis", os.path.join(d, "out")],
+                                  capture_output=True, text=True,
+                                  timeout=120)
+            self.assertEqual(only.stdout, p.stdout)
+            p = subprocess.run([SIL_CAMPAIGN, "pushes", "--variant",
+                                "default", os.path.join(d, "out")],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("has no variant 'default' (it has thesis)",
+                          p.stderr)
 
 
 if __name__ == "__main__":
