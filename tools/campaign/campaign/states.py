@@ -9,40 +9,53 @@ From a run's trajectories (robot_*.csv, object.csv; one sample every
 - the pushing's duty cycle, from the object's first move (its first
   sample more than MOVED_M from where it started) to the run's end: the
   share of that time the object moved (faster than MOVING_M_S between
-  two samples), and how many robots were in push/push-object at once
-  (none, one, two, three or more). The 2 kg object needs two pushers
-  (docs/physics.md): time with one is time it stands still."""
+  two samples), and how many robots pushed at once (in push/push-object
+  with their centre within TOUCH_MARGIN_M of touching the object's rim:
+  not driving back to it after a check)
+  (none, one, two, three or more), and the share with two or more
+  pushing and the object still: pushing what does not move, most often
+  an object in a corner or against a wall. The 2 kg object needs two
+  pushers (docs/physics.md): time with one is time it stands still."""
 
 import os
 
-from . import tracks
+from . import outcome, tracks
+from .pushes import ROBOT_RADIUS_M
 
 PUSHING = "push/push-object"
 MOVED_M = 0.1
 MOVING_M_S = 0.01
+TOUCH_MARGIN_M = 0.03
+DEFAULT_OBJECT_RADIUS_M = 0.225
 AT_ONCE = ("none", "one", "two", "three or more")
 # A state gets a column of its own when it holds this share of the
 # robot-time of some row; the rest are summed as "other".
 COLUMN_SHARE = 0.03
 
 
-def of_run(run_dir, until_s=None):
+def of_run(run_dir, until_s=None, touch_m=DEFAULT_OBJECT_RADIUS_M +
+           ROBOT_RADIUS_M + TOUCH_MARGIN_M):
     """{"state_s": {state: robot-seconds}, "push_phase_s": seconds from the
     object's first move, "moving_s": seconds of those it moved,
-    "at_once_s": [seconds with 0, 1, 2, 3 or more robots pushing]} of one
+    "at_once_s": [seconds with 0, 1, 2, 3 or more robots pushing],
+    "stuck_s": seconds with two or more pushing and the object still} of one
     finished run folder, up to until_s of simulated time when given; {}
-    when its trajectories cannot be read."""
+    when its trajectories cannot be read. A robot pushes when in
+    push/push-object with its centre within touch_m of the object's."""
     try:
         _, obj = tracks.read_track(os.path.join(run_dir, "object.csv"))
         robots = [(h.index("state"), track)
                   for h, track in tracks.robot_tracks(run_dir)]
+        for _, track in robots:
+            for row in track.values():
+                row[1], row[2] = float(row[1]), float(row[2])
         times = sorted(obj)
         xy = {t: (float(obj[t][1]), float(obj[t][2])) for t in times}
     except (OSError, ValueError, IndexError, StopIteration):
         return {}
     dt = (times[1] - times[0]) / 1000.0 if len(times) > 1 else 0.0
     out = {"state_s": {}, "push_phase_s": 0.0, "moving_s": 0.0,
-           "at_once_s": [0.0] * len(AT_ONCE)}
+           "at_once_s": [0.0] * len(AT_ONCE), "stuck_s": 0.0}
     if not times:
         return out
     x0, y0 = xy[times[0]]
@@ -51,21 +64,24 @@ def of_run(run_dir, until_s=None):
         if until_s is not None and t > until_s * 1000.0:
             break
         pushing = 0
+        x, y = xy[t]
         for si, track in robots:
             row = track.get(t)
             if row is None:
                 continue
             out["state_s"][row[si]] = out["state_s"].get(row[si], 0.0) + dt
-            pushing += row[si] == PUSHING
-        x, y = xy[t]
+            pushing += row[si] == PUSHING and \
+                (row[1] - x) ** 2 + (row[2] - y) ** 2 <= touch_m ** 2
         moved = moved or (x - x0) ** 2 + (y - y0) ** 2 > MOVED_M ** 2
         if moved:
             out["push_phase_s"] += dt
             out["at_once_s"][min(pushing, len(AT_ONCE) - 1)] += dt
-            if last is not None and dt > 0.0:
-                lx, ly = xy[last]
-                if ((x - lx) ** 2 + (y - ly) ** 2) ** 0.5 / dt > MOVING_M_S:
-                    out["moving_s"] += dt
+            lx, ly = xy[last] if last is not None else (x, y)
+            if dt > 0.0 and \
+                    ((x - lx) ** 2 + (y - ly) ** 2) ** 0.5 / dt > MOVING_M_S:
+                out["moving_s"] += dt
+            elif pushing >= 2:
+                out["stuck_s"] += dt
         last = t
     return out
 
@@ -77,12 +93,17 @@ def table(root, families=False, until_s=None, variants=None):
     runs whose object moved, minutes per run from its first move, the
     share of those the object moved, and the shares with 0, 1, 2, 3 or
     more robots pushing at once."""
-    rows = []
+    scenarios, rows = {}, []
     for key, members in tracks.grouped(root, families, variants):
         read, moved_runs, state_s = 0, 0, {}
-        phase_s, moving_s, at_once_s = 0.0, 0.0, [0.0] * len(AT_ONCE)
-        for _, _, run_dir in members:
-            got = of_run(run_dir, until_s)
+        phase_s, moving_s, stuck_s = 0.0, 0.0, 0.0
+        at_once_s = [0.0] * len(AT_ONCE)
+        for run, _, run_dir in members:
+            scen = outcome.load_scenario(run["scenario"], scenarios) or {}
+            radius = float((scen.get("object") or {}).get(
+                "radius", DEFAULT_OBJECT_RADIUS_M))
+            got = of_run(run_dir, until_s,
+                         radius + ROBOT_RADIUS_M + TOUCH_MARGIN_M)
             if not got:
                 continue
             read += 1
@@ -92,6 +113,7 @@ def table(root, families=False, until_s=None, variants=None):
                 moved_runs += 1
                 phase_s += got["push_phase_s"]
                 moving_s += got["moving_s"]
+                stuck_s += got["stuck_s"]
                 at_once_s = [a + b for a, b in zip(at_once_s,
                                                    got["at_once_s"])]
         total = sum(state_s.values())
@@ -105,6 +127,7 @@ def table(root, families=False, until_s=None, variants=None):
             "phase_min_per_run": phase_s / 60.0 / moved_runs
             if moved_runs else None,
             "moving": moving_s / phase_s if phase_s else None,
+            "stuck": stuck_s / phase_s if phase_s else None,
             "at_once": [a / phase_s for a in at_once_s] if phase_s
             else None})
     return rows
@@ -158,18 +181,19 @@ def markdown(rows, root, until_s=None):
     out += ["", "## From the object's first move",
             "", "From the first sample with the object more than %g m "
             "from where it started: the share of that time it moved "
-            "(faster than %g m/s), and how many robots were in %s at "
-            "once. The 2 kg object needs two." % (MOVED_M, MOVING_M_S,
-                                                  PUSHING), "",
+            "(faster than %g m/s), how many robots were in %s at once "
+            "(the 2 kg object needs two), and the share with two or more "
+            "pushing while it stood still." % (MOVED_M, MOVING_M_S,
+                                               PUSHING), "",
             "| scenario | robots | variant | outcome | runs it moved in | "
             "min per run | object moving | pushing at once: " +
-            " | ".join(AT_ONCE) + " |",
-            "|---|---|---|---|---|---|---|" + "---|" * len(AT_ONCE)]
+            " | ".join(AT_ONCE) + " | two or more, object still |",
+            "|---|---|---|---|---|---|---|" + "---|" * (len(AT_ONCE) + 1)]
     for r in rows:
         minutes = "" if r["phase_min_per_run"] is None else \
             "%.1f" % r["phase_min_per_run"]
         at_once = r["at_once"] or [None] * len(AT_ONCE)
-        out.append(head_cells(r) + "%d of %s | %s | %s | %s |" % (
+        out.append(head_cells(r) + "%d of %s | %s | %s | %s | %s |" % (
             r["moved_runs"], runs_cell(r), minutes, _pct(r["moving"]),
-            " | ".join(_pct(v) for v in at_once)))
+            " | ".join(_pct(v) for v in at_once), _pct(r["stuck"])))
     return "\n".join(out) + "\n"
