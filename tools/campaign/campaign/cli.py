@@ -51,6 +51,19 @@ def _seconds(text):
     return v
 
 
+def _trajectory_args(p, until_help):
+    """The arguments of the verbs that read runs' trajectories (pushes,
+    states): the folder, which rows and runs, and how much of each run."""
+    p.add_argument("dir", metavar="DIR")
+    p.add_argument("--families", action="store_true",
+                   help="one row per map family: scenario names less a "
+                   "trailing -s<seed>, as sil_mapgen names its maps")
+    p.add_argument("--variant", metavar="NAME", action="append",
+                   dest="variants", help="only this variant's runs "
+                   "(repeatable; default: all)")
+    p.add_argument("--until", type=_seconds, metavar="S", help=until_help)
+
+
 def _slurm_time(text):
     if not slurm.TIME_RE.match(text):
         raise argparse.ArgumentTypeError(
@@ -181,17 +194,9 @@ def parser():
         "camera's range, behind a robot. Prints (as Markdown) the shares "
         "per scenario x robots x variant, for the runs brought Home and "
         "the others apart. Reads every trajectory: about a second a run.")
-    pu.add_argument("dir", metavar="DIR")
-    pu.add_argument("--families", action="store_true",
-                    help="one row per map family: scenario names less a "
-                    "trailing -s<seed>, as sil_mapgen names its maps")
-    pu.add_argument("--variant", metavar="NAME", action="append",
-                    dest="variants", help="only this variant's runs "
-                    "(repeatable; default: all)")
-    pu.add_argument("--until", type=_seconds, metavar="S", help="only "
-                    "each run's first S simulated seconds (the pushing that "
-                    "decided where the object went, not the hour it then "
-                    "sat in a corner)")
+    _trajectory_args(pu, "only each run's first S simulated seconds (the "
+                     "pushing that decided where the object went, not the "
+                     "hour it then sat in a corner)")
     pu.add_argument("--out", metavar="FILE", help="also write the table "
                     "to FILE")
     pu.add_argument("--figure", metavar="FILE.png", help="also draw the "
@@ -206,15 +211,7 @@ def parser():
         "Markdown) both per scenario x robots x variant, for the runs "
         "brought Home and the others apart. Reads every trajectory: "
         "a few hundredths of a second a run.")
-    sa.add_argument("dir", metavar="DIR")
-    sa.add_argument("--families", action="store_true",
-                    help="one row per map family: scenario names less a "
-                    "trailing -s<seed>, as sil_mapgen names its maps")
-    sa.add_argument("--variant", metavar="NAME", action="append",
-                    dest="variants", help="only this variant's runs "
-                    "(repeatable; default: all)")
-    sa.add_argument("--until", type=_seconds, metavar="S", help="only "
-                    "each run's first S simulated seconds")
+    _trajectory_args(sa, "only each run's first S simulated seconds")
     sa.add_argument("--out", metavar="FILE", help="also write the tables "
                     "to FILE")
     sa.add_argument("--figure", metavar="FILE.png", help="also draw both "
