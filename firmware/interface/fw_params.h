@@ -193,6 +193,13 @@ struct fw_params {
 	 * pushes from its far side: the object goes back the way the robot
 	 * came, which is most often toward Home (docs/firmware.md). */
 	float blind_retrace_s;
+	/* Ours: a check that saw no goal, with both 46-degree sonars
+	 * echoing from 0.45 m to this far as it stopped backing off and
+	 * nearer than a wall along its side (the 90-degree sonar) would
+	 * echo, has a wall right behind the object: pushing would press it
+	 * on. Go a quarter round the object first and push along the wall
+	 * (0 = push, OBP). */
+	float wall_behind_m;
 };
 
 /* The defaults documented in docs/firmware.md. */

@@ -41,11 +41,14 @@ enum obp_event {
 				  a wall may hide it */
 	OBP_EV_GOAL_BLIND,  /* likewise, and the robot has not yet gone
 				  round to push it back the way it came */
-	OBP_EV_GONE_ROUND,  /* half round the object */
+	OBP_EV_GONE_ROUND,  /* half round the object (a quarter from a
+				  wall) */
+	OBP_EV_WALL_BEHIND, /* no goal in the turn, and a wall right
+				  behind the object: pushing presses it on */
 	OBP_EVENT_COUNT
 };
 
-#define OBP_TRANSITION_COUNT 24
+#define OBP_TRANSITION_COUNT 25
 
 extern const struct fsm_table obp_table;
 
@@ -78,6 +81,11 @@ struct obp_ctx {
 	uint8_t retraced; /* gone round since it last saw a goal or found
 			     the object (a search; a rest ends in one):
 			     the next blind check pushes */
+	/* A wall right behind the object (wall_behind_m), as the 46-degree
+	 * sonars saw it at the end of the check's backing off; going round
+	 * then goes round_target_rad, a quarter turn, else half. */
+	uint8_t wall_behind;
+	float round_target_rad;
 };
 
 enum obp_outcome {

@@ -31,6 +31,8 @@ struct percept {
 	float sonar_front_m;    /* < 0: no echo */
 	float sonar_left_m;     /* the 90-degree sensors, < 0: no echo */
 	float sonar_right_m;
+	float sonar_front_left_m; /* the 46-degree sensors, < 0: no echo */
+	float sonar_front_right_m;
 	float sonar_side_min_m;       /* nearest echo of the four side sonars
 				    (90 and 46 degrees), < 0: none */
 	uint8_t image_valid;          /* the camera gave a usable frame */

@@ -125,5 +125,6 @@ struct fw_params fw_params_default(void)
 	p.seek_follow_first = 0;
 	p.push_wall_offset_rad = 0.0f;
 	p.blind_retrace_s = 0.0f;
+	p.wall_behind_m = 0.0f;
 	return p;
 }

@@ -34,6 +34,15 @@
 #define GO_ROUND_RAD 3.141592653589793
 #define GO_ROUND_MAX_S 40.0
 
+/* A wall behind the object (wall_behind_m): an echo nearer than this is a
+ * robot beside the pusher; one along a wall beside the robot reads
+ * 1 / sin(46 deg) of the 90-degree sonar's range, so a wall ahead reads
+ * at least WALL_AHEAD_SHORT_M less; the object near the view's centre. */
+#define WALL_BEHIND_NEAR_M 0.45f
+#define WALL_ALONG_RATIO 1.39f
+#define WALL_AHEAD_SHORT_M 0.15f
+#define WALL_BEHIND_CENTRED_RAD 0.2f
+
 static const char *const obp_event_names[] = {
 	[OBP_EV_OBJECT_SEEN] = "object-seen",
 	[OBP_EV_OBJECT_LOST] = "object-lost",
@@ -49,6 +58,7 @@ static const char *const obp_event_names[] = {
 	[OBP_EV_GOAL_UNSEEN] = "goal-unseen",
 	[OBP_EV_GOAL_BLIND] = "goal-blind",
 	[OBP_EV_GONE_ROUND] = "gone-round",
+	[OBP_EV_WALL_BEHIND] = "wall-behind",
 };
 
 /* docs/firmware.md, "Push Mode": one row a line, as
@@ -79,6 +89,7 @@ static const struct fsm_transition obp_transitions[] = {
 	{ OBP_GO_ROUND, OBP_EV_GOAL_VISIBLE, OBP_MOVE_AROUND_OBJECT },
 	{ OBP_GO_ROUND, OBP_EV_OBJECT_LOST, OBP_SEARCH_OBJECT },
 	{ OBP_GO_ROUND, OBP_EV_TIMEOUT, OBP_APPROACH_OBJECT },
+	{ OBP_CHECK_FOR_GOAL, OBP_EV_WALL_BEHIND, OBP_GO_ROUND },
 };
 /* clang-format on */
 
@@ -251,6 +262,10 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	 * moment before. With none in view for long, a wall may hide it:
 	 * pushed from here, the object goes where no goal is. Circle it
 	 * until the goal comes out from behind it (row 16). */
+	/* What hides the goal is the wall the object stands against, and
+	 * pushing from here presses it on: push along the wall instead. */
+	if (ctx->wall_behind)
+		return OBP_EV_WALL_BEHIND;
 	if (io->p->push_unseen_s > 0.0f &&
 	    io->pc->now_s - ctx->goal_seen_s > (double)io->p->push_unseen_s)
 		return OBP_EV_GOAL_UNSEEN;
@@ -271,6 +286,27 @@ static void check_entry(void *c, const struct fsm_io *io)
 	if (ctx->checks_here < UINT8_MAX)
 		ctx->checks_here++;
 	ctx->goal_off_object_rad = 0.0f;
+	ctx->wall_behind = 0;
+}
+
+/* A 46-degree echo from something ahead: not a robot beside (too near),
+ * not a wall along this side (as near as the 90-degree sonar's allows). */
+static int wall_ahead(float at_46_m, float at_90_m, float max_m)
+{
+	return at_46_m >= WALL_BEHIND_NEAR_M && at_46_m < max_m &&
+	       (at_90_m < 0.0f ||
+		at_46_m < WALL_ALONG_RATIO * at_90_m - WALL_AHEAD_SHORT_M);
+}
+
+static int wall_behind_object(const struct fw_params *p,
+			      const struct percept *pc)
+{
+	return p->wall_behind_m > 0.0f && pc->object.visible &&
+	       fabsf(pc->object.bearing_rad) < WALL_BEHIND_CENTRED_RAD &&
+	       wall_ahead(pc->sonar_front_left_m, pc->sonar_left_m,
+			  p->wall_behind_m) &&
+	       wall_ahead(pc->sonar_front_right_m, pc->sonar_right_m,
+			  p->wall_behind_m);
 }
 
 /* Back off first (check_backoff_s), then a full turn: from farther off
@@ -278,7 +314,12 @@ static void check_entry(void *c, const struct fsm_io *io)
  * line through its centre, and pushers from there push together. */
 static void check_act(void *c, const struct fsm_io *io)
 {
+	struct obp_ctx *ctx = c;
+
+	/* Facing the object while backing off: the last such reading,
+	 * farthest from the object, is the one the check goes by. */
 	if (in_state(c, io) < (double)io->p->check_backoff_s) {
+		ctx->wall_behind = (uint8_t)wall_behind_object(io->p, io->pc);
 		motion_reverse(io->p->cruise_pwm, io->cmd);
 		return;
 	}
@@ -415,13 +456,19 @@ static float gone_round_rad(const struct obp_ctx *ctx)
 	       ctx->round_bearing_rad;
 }
 
-/* Set retraced on entry: whether it gets all the way round or not, the
- * next blind check pushes, so going round never repeats. */
+/* From a blind check (half round), set retraced on entry: whether it gets
+ * all the way round or not, the next blind check pushes, so going round
+ * never repeats. From a wall behind the object, a quarter round: pushed
+ * from there the object goes along the wall. */
 static void go_round_entry(void *c, const struct fsm_io *io)
 {
 	struct obp_ctx *ctx = c;
 
-	ctx->retraced = 1;
+	ctx->round_target_rad = (float)GO_ROUND_RAD;
+	if (ctx->wall_behind)
+		ctx->round_target_rad *= 0.5f;
+	else
+		ctx->retraced = 1;
 	ctx->circle_dir = fw_rng_sign(io->rng);
 	ctx->round_heading_rad = 0.0f;
 	ctx->round_rate_rad_s = 0.0f;
@@ -437,7 +484,7 @@ static uint8_t go_round_event(const void *c, const struct fsm_io *io)
 		return OBP_EV_OBJECT_LOST;
 	if (goal_seen(io->p, io->pc))
 		return OBP_EV_GOAL_VISIBLE;
-	if (fabsf(gone_round_rad(ctx)) >= (float)GO_ROUND_RAD)
+	if (fabsf(gone_round_rad(ctx)) >= ctx->round_target_rad)
 		return OBP_EV_GONE_ROUND;
 	return in_state(ctx, io) > GO_ROUND_MAX_S ? OBP_EV_TIMEOUT :
 						    FSM_NO_EVENT;
@@ -642,6 +689,8 @@ void obp_reset(struct obp_ctx *ctx, struct fw_rng *rng,
 	ctx->round_bearing_rad = 0.0f;
 	ctx->round_tick_s = now_s;
 	ctx->retraced = 0;
+	ctx->wall_behind = 0;
+	ctx->round_target_rad = (float)GO_ROUND_RAD;
 	motion_walk_reset(&ctx->walk, rng, p, now_s);
 }
 

@@ -224,6 +224,8 @@ void percept_update(struct percept *pc, const struct fw_params *p,
 	pc->sonar_front_m = sonar_m(sonar_cm[HAL_SONAR_FRONT]);
 	pc->sonar_left_m = sonar_m(sonar_cm[HAL_SONAR_LEFT_90]);
 	pc->sonar_right_m = sonar_m(sonar_cm[HAL_SONAR_RIGHT_90]);
+	pc->sonar_front_left_m = sonar_m(sonar_cm[HAL_SONAR_FRONT_LEFT]);
+	pc->sonar_front_right_m = sonar_m(sonar_cm[HAL_SONAR_FRONT_RIGHT]);
 	pc->sonar_side_min_m = -1.0f;
 	for (i = 0; i < HAL_SONAR_COUNT; i++) {
 		float m = sonar_m(sonar_cm[i]);

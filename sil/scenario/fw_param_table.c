@@ -106,6 +106,7 @@ const struct fw_param_desc fw_param_table[] = {
 	METRES(push_wall_m, 0),
 	RADIANS(push_wall_offset_rad),
 	SECONDS(blind_retrace_s, 0),
+	METRES(wall_behind_m, 0),
 };
 
 const size_t fw_param_count = sizeof(fw_param_table) /

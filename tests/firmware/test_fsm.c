@@ -46,12 +46,12 @@ static void reset_starts_afresh(void **state)
 	assert_true(rec.entered_s == 7.0);
 	assert_int_equal(rec.last_transition, FSM_NO_TRANSITION);
 	assert_int_equal(rec.transition_count, 0);
-	/* The last row of a table is found too (going round the object for
-	 * too long: approach it and push). */
-	fsm_reset(&rec, OBP_GO_ROUND, 0.0);
-	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_TIMEOUT, 1.0),
+	/* The last row of a table is found too (a wall behind the object:
+	 * go round it first). */
+	fsm_reset(&rec, OBP_CHECK_FOR_GOAL, 0.0);
+	assert_int_equal(fsm_dispatch(&obp_table, &rec, OBP_EV_WALL_BEHIND, 1.0),
 			 OBP_TRANSITION_COUNT - 1);
-	assert_int_equal(rec.state, OBP_APPROACH_OBJECT);
+	assert_int_equal(rec.state, OBP_GO_ROUND);
 }
 
 static void unknown_event_changes_nothing(void **state)

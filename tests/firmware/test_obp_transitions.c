@@ -1017,6 +1017,160 @@ static void see_object_at(float bearing_rad)
 	fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE, bearing_rad, 0.45f, 2.0f);
 }
 
+/* Sonar ranges in cm: the 46-degree pair, then the 90-degree pair. */
+static void sonars(int16_t left_46, int16_t right_46, int16_t left_90,
+		   int16_t right_90)
+{
+	r.hal.sonar_cm[HAL_SONAR_FRONT_LEFT] = left_46;
+	r.hal.sonar_cm[HAL_SONAR_FRONT_RIGHT] = right_46;
+	r.hal.sonar_cm[HAL_SONAR_LEFT_90] = left_90;
+	r.hal.sonar_cm[HAL_SONAR_RIGHT_90] = right_90;
+}
+
+/* As check_ends, with one tick 0.1 s before the backing off (2.5 s) ends,
+ * where the sonars are read. */
+static void backed_off_check_ends(double entered_s, double at_s, uint8_t event,
+				  uint8_t to)
+{
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, entered_s);
+	rig_at(&r, entered_s + 2.4);
+	rig_at(&r, at_s);
+	expect(OBP_CHECK_FOR_GOAL, event, to);
+}
+
+/* obp_table row 24 (wall_behind_m 1.5, off by default): backed off from
+ * an object pressed against a wall, both 46-degree sonars echo from the
+ * wall beside it (1.15 m, with nothing at the sides): the check that saw
+ * no goal goes round the object first. wall_behind_m 0 pushes (OBP). */
+static void a_wall_behind_the_object_goes_round_first(void **state)
+{
+	(void)state;
+	r.fw.params.wall_behind_m = 1.5f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	sonars(115, 115, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO);
+	backed_off_check_ends(14.0, 20.0, OBP_EV_WALL_BEHIND, OBP_GO_ROUND);
+
+	see_object_touching();
+	r.fw.params.wall_behind_m = 0.0f;
+	backed_off_check_ends(34.0, 40.0, OBP_EV_GOAL_OCCLUDED,
+			      OBP_PUSH_OBJECT);
+}
+
+/* Each 46-degree echo must lie from 0.45 m (nearer: a robot beside) to
+ * wall_behind_m (1.5), on both sides, with the object within 0.2 rad of
+ * the view's centre; otherwise the check pushes. */
+static void only_a_wall_on_both_sides_is_behind(void **state)
+{
+	static const struct {
+		int16_t left_46, right_46;
+		float object_rad;
+		uint8_t event, to;
+	} cases[] = {
+		{ 115, HAL_SONAR_NO_ECHO, 0.0f, OBP_EV_GOAL_OCCLUDED,
+		  OBP_PUSH_OBJECT },
+		{ 44, 115, 0.0f, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT },
+		{ 46, 115, 0.0f, OBP_EV_WALL_BEHIND, OBP_GO_ROUND },
+		{ 115, 151, 0.0f, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT },
+		{ 115, 149, 0.0f, OBP_EV_WALL_BEHIND, OBP_GO_ROUND },
+		{ 115, 115, 0.25f, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT },
+		{ 115, 115, -0.15f, OBP_EV_WALL_BEHIND, OBP_GO_ROUND },
+	};
+	size_t i;
+
+	(void)state;
+	r.fw.params.wall_behind_m = 1.5f;
+	for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
+		double t0 = 100.0 * (double)(i + 1);
+
+		rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+		fake_hal_clear_blobs(&r.hal);
+		fake_hal_add_target(&r.hal, HAL_COLOUR_BLUE,
+				    cases[i].object_rad, 0.45f, 0.6f);
+		sonars(cases[i].left_46, cases[i].right_46, HAL_SONAR_NO_ECHO,
+		       HAL_SONAR_NO_ECHO);
+		backed_off_check_ends(t0, t0 + 6.0, cases[i].event,
+				      cases[i].to);
+	}
+}
+
+/* In a corridor the 46-degree sonars echo from the side walls: with the
+ * 90-degree one at 68 cm a wall along that side reads about 1.39 times
+ * as far (0.97 m), and only an echo 0.15 m nearer than that, below
+ * 0.795 m, is a wall ahead: 80 cm pushes, 79 cm goes round. */
+static void a_corridor_wall_is_not_behind(void **state)
+{
+	(void)state;
+	r.fw.params.wall_behind_m = 1.5f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	sonars(98, 98, 68, 68);
+	backed_off_check_ends(14.0, 20.0, OBP_EV_GOAL_OCCLUDED,
+			      OBP_PUSH_OBJECT);
+	see_object_touching();
+	sonars(80, 79, 68, 68);
+	backed_off_check_ends(34.0, 40.0, OBP_EV_GOAL_OCCLUDED,
+			      OBP_PUSH_OBJECT);
+	see_object_touching();
+	sonars(79, 79, 68, 68);
+	backed_off_check_ends(54.0, 60.0, OBP_EV_WALL_BEHIND, OBP_GO_ROUND);
+}
+
+/* The check goes by the sonars at the end of its backing off (2.5 s):
+ * a wall seen before that and gone then does not count, nor one seen
+ * only once the turn has begun. */
+static void the_wall_is_judged_as_backing_off_ends(void **state)
+{
+	(void)state;
+	r.fw.params.wall_behind_m = 1.5f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 100.0);
+	sonars(115, 115, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO);
+	rig_at(&r, 102.0);
+	sonars(HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO,
+	       HAL_SONAR_NO_ECHO);
+	rig_at(&r, 102.45);
+	sonars(115, 115, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO);
+	rig_at(&r, 102.55);
+	rig_at(&r, 106.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_GOAL_OCCLUDED, OBP_PUSH_OBJECT);
+
+	/* ... while the same wall at that last tick does. */
+	see_object_touching();
+	fsm_reset(&r.fw.obp.rec, OBP_CHECK_FOR_GOAL, 200.0);
+	sonars(HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO,
+	       HAL_SONAR_NO_ECHO);
+	rig_at(&r, 202.0);
+	sonars(115, 115, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO);
+	rig_at(&r, 202.45);
+	rig_at(&r, 206.0);
+	expect(OBP_CHECK_FOR_GOAL, OBP_EV_WALL_BEHIND, OBP_GO_ROUND);
+}
+
+/* From a wall, going round ends a quarter round the object: backed off
+ * 1 s with the object seen 0.5 rad to the left, then turning left toward
+ * it at 2.327 rad/s, after (1.5708 - 0.5) / 2.327 = 0.460 s. */
+static void going_round_from_a_wall_ends_a_quarter_round(void **state)
+{
+	(void)state;
+	r.fw.params.wall_behind_m = 1.5f;
+	rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+	see_object_touching();
+	sonars(115, 115, HAL_SONAR_NO_ECHO, HAL_SONAR_NO_ECHO);
+	backed_off_check_ends(94.0, 100.0, OBP_EV_WALL_BEHIND, OBP_GO_ROUND);
+	r.hal.ir[HAL_IR_FRONT_LEFT] = 0;
+	r.hal.ir[HAL_IR_FRONT_RIGHT] = 0;
+	see_object_at(0.5f);
+	rig_at(&r, 100.95);
+	fake_hal_clear_blobs(&r.hal);
+	rig_at(&r, 101.0);
+	rig_run_until_transition(&r, &r.fw.obp.rec, 0.42);
+	stays(OBP_GO_ROUND);
+	rig_run_until_transition(&r, &r.fw.obp.rec, 0.1);
+	expect(OBP_GO_ROUND, OBP_EV_GONE_ROUND, OBP_APPROACH_OBJECT);
+}
+
 /* Enter Go Round at t0 from a blind check, the object straight ahead. */
 static double start_going_round(void)
 {
@@ -1196,6 +1350,15 @@ int main(void)
 		cmocka_unit_test_setup(a_goal_seen_lets_the_check_push, setup),
 		cmocka_unit_test_setup(a_blind_check_goes_round_first, setup),
 		cmocka_unit_test_setup(going_round_happens_once_a_stint, setup),
+		cmocka_unit_test_setup(a_wall_behind_the_object_goes_round_first,
+				       setup),
+		cmocka_unit_test_setup(only_a_wall_on_both_sides_is_behind,
+				       setup),
+		cmocka_unit_test_setup(a_corridor_wall_is_not_behind, setup),
+		cmocka_unit_test_setup(the_wall_is_judged_as_backing_off_ends,
+				       setup),
+		cmocka_unit_test_setup(
+			going_round_from_a_wall_ends_a_quarter_round, setup),
 		cmocka_unit_test_setup(going_round_ends_half_way_round, setup),
 		cmocka_unit_test_setup(going_round_counts_the_object_bearing,
 				       setup),

@@ -86,6 +86,7 @@ static void defaults_are_the_documented_ones(void **state)
 	EQ(trail_repair_s, 0.0f);
 	EQ(push_unseen_s, 0.0f);
 	EQ(blind_retrace_s, 0.0f);
+	EQ(wall_behind_m, 0.0f);
 	EQ(push_goal_gain, 0.0f);
 	EQ(guide_wait_max_s, 0.0f);
 	EQ(abandon_max, 0);
