@@ -470,10 +470,11 @@ static void go_round_entry(void *c, const struct fsm_io *io)
 	else
 		ctx->retraced = 1;
 	ctx->circle_dir = fw_rng_sign(io->rng);
+	/* With no turn rate yet, the first act adds nothing to the heading,
+	 * whenever round_tick_s was set. */
 	ctx->round_heading_rad = 0.0f;
 	ctx->round_rate_rad_s = 0.0f;
 	ctx->round_bearing_rad = ctx->object_bearing;
-	ctx->round_tick_s = io->pc->now_s;
 }
 
 static uint8_t go_round_event(const void *c, const struct fsm_io *io)

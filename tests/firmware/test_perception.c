@@ -109,6 +109,16 @@ static void a_guide_at_the_object_is_no_goal(void **state)
 	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, 0.35f, 0.128f, 5.0f);
 	sense();
 	assert_true(pc.guide.visible && pc.guide.distance_m < 3.0f);
+	/* Off, even one beside the object and nearer than it is a goal. */
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 2.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 1.8f);
+	sense();
+	assert_true(pc.goal.visible && pc.goal.distance_m < 2.0f);
+	fake_hal_clear_blobs(&h);
+	fake_hal_add_target(&h, HAL_COLOUR_BLUE, 0.0f, 0.45f, 2.0f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, -0.14f, 0.128f, 2.2f);
+	fake_hal_add_target(&h, HAL_COLOUR_ORANGE, 0.35f, 0.128f, 5.0f);
 	p.guide_at_object_m = 0.6f;
 	sense();
 	assert_true(pc.goal.visible && pc.goal.distance_m > 4.0f);
@@ -148,6 +158,8 @@ static void sonar_sides_and_nearest(void **state)
 	assert_true(fabsf(pc.sonar_front_m - 0.30f) < 1e-6f);
 	assert_true(fabsf(pc.sonar_left_m - 1.20f) < 1e-6f);
 	assert_true(fabsf(pc.sonar_right_m - 2.00f) < 1e-6f);
+	assert_true(fabsf(pc.sonar_front_left_m - 0.80f) < 1e-6f);
+	assert_true(pc.sonar_front_right_m < 0.0f);
 	/* The front one is not a side. */
 	assert_true(fabsf(pc.sonar_side_min_m - 0.80f) < 1e-6f);
 	percept_update(&pc, &p, h.ir, no_echo, &h.frame, 0.0);
