@@ -258,14 +258,14 @@ static uint8_t check_event(const void *c, const struct fsm_io *io)
 	if (ctx->robot_behind_s >= ctx->rec.entered_s &&
 	    ctx->checks_here <= io->p->check_unsure_max)
 		return OBP_EV_GOAL_UNSURE;
-	/* The object hides the goal only from where the goal was in view a
-	 * moment before. With none in view for long, a wall may hide it:
-	 * pushed from here, the object goes where no goal is. Circle it
-	 * until the goal comes out from behind it (row 16). */
 	/* What hides the goal is the wall the object stands against, and
 	 * pushing from here presses it on: push along the wall instead. */
 	if (ctx->wall_behind)
 		return OBP_EV_WALL_BEHIND;
+	/* The object hides the goal only from where the goal was in view a
+	 * moment before. With none in view for long, a wall may hide it:
+	 * pushed from here, the object goes where no goal is. Circle it
+	 * until the goal comes out from behind it (row 16). */
 	if (io->p->push_unseen_s > 0.0f &&
 	    io->pc->now_s - ctx->goal_seen_s > (double)io->p->push_unseen_s)
 		return OBP_EV_GOAL_UNSEEN;
