@@ -366,32 +366,29 @@ def cmd_ablation(a):
                       for d in roots), a.baseline), path))
 
 
-def cmd_pushes(a):
+def _trajectory_verb(a, module, draw, what):
+    """pushes and states: module's table of DIR's runs, printed (and
+    --out) as Markdown, drawn by draw with --figure."""
     try:
-        rows = pushes.table(a.dir, a.families, a.until, a.variants)
+        rows = module.table(a.dir, a.families, a.until, a.variants)
     except (ValueError, OSError) as e:
         sys.stderr.write("sil_campaign: %s\n" % e)
         return EXIT_USAGE
-    text = pushes.markdown(rows, a.dir, a.until)
-    return _emit(a, text, lambda path: figures.pushes_figure(
-        rows, "%s: what the pushers could see%s" % (
-            os.path.basename(os.path.normpath(a.dir)),
-            "" if a.until is None else ", the first %g s of each run"
-            % a.until), path))
+    title = "%s: %s%s" % (
+        os.path.basename(os.path.normpath(a.dir)), what,
+        "" if a.until is None else ", the first %g s of each run" % a.until)
+    return _emit(a, module.markdown(rows, a.dir, a.until),
+                 lambda path: draw(rows, title, path))
+
+
+def cmd_pushes(a):
+    return _trajectory_verb(a, pushes, figures.pushes_figure,
+                            "what the pushers could see")
 
 
 def cmd_states(a):
-    try:
-        rows = states.table(a.dir, a.families, a.until, a.variants)
-    except (ValueError, OSError) as e:
-        sys.stderr.write("sil_campaign: %s\n" % e)
-        return EXIT_USAGE
-    text = states.markdown(rows, a.dir, a.until)
-    return _emit(a, text, lambda path: figures.states_figure(
-        rows, "%s: where the robots' time went%s" % (
-            os.path.basename(os.path.normpath(a.dir)),
-            "" if a.until is None else ", the first %g s of each run"
-            % a.until), path))
+    return _trajectory_verb(a, states, figures.states_figure,
+                            "where the robots' time went")
 
 
 def cmd_status(a):
