@@ -577,6 +577,30 @@ static void trail_repair_off_draws_no_random_number(void **state)
 	assert_int_not_equal(with_obp.state, walk_only.state);
 }
 
+/* A new Push Mode stint forgets which side of the object the goal was on
+ * in the last one: a check with no goal for long (push_unseen_s 60)
+ * circles the way the generator draws, not the old goal's way (+1 here).
+ * Over 16 seeds both ways come up. */
+static void push_mode_forgets_the_goal_side(void **state)
+{
+	uint32_t seed;
+	int ways[2] = { 0, 0 };
+
+	(void)state;
+	for (seed = 1; seed <= 16; seed++) {
+		rig_init(&r);
+		r.fw.params.push_unseen_s = 60.0f;
+		fw_rng_seed(&r.fw.rng, seed);
+		r.fw.obp.goal_side = 1;
+		rig_put_obp(&r, OBP_CHECK_FOR_GOAL);
+		see_object_touching();
+		check_ends(54.2, 60.2, OBP_EV_GOAL_UNSEEN,
+			   OBP_MOVE_AROUND_OBJECT);
+		ways[r.fw.obp.circle_dir > 0]++;
+	}
+	assert_true(ways[0] > 0 && ways[1] > 0);
+}
+
 /* obp_table row 15: a check at the object that ends with no goal seen
  * for the drawn repair time (trail_repair_s..2x, 120..240 s): the trail
  * is lost, hand over to Guide Mode. Exactly at the limit it still
@@ -1320,6 +1344,7 @@ int main(void)
 		cmocka_unit_test_setup(
 			robot_ahead_touched_rests_whatever_the_crowd, setup_on),
 		cmocka_unit_test_setup(rest_ends_in_search, setup_on),
+		cmocka_unit_test_setup(push_mode_forgets_the_goal_side, setup),
 		cmocka_unit_test(trail_repair_off_draws_no_random_number),
 		cmocka_unit_test_setup(rest_stand_backs_off_then_stands,
 				       setup_on),
